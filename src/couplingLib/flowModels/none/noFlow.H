@@ -1,0 +1,46 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::flowModels::noFlow
+
+Description
+    Quiescent liquid: the particles move in liquid at rest.
+
+Usage
+    \verbatim
+    flowModel   none;
+    \endverbatim
+
+SourceFiles
+    noFlow.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef flowModels_noFlow_H
+#define flowModels_noFlow_H
+
+#include "flowModel.H"
+
+namespace Foam
+{
+namespace flowModels
+{
+
+class noFlow
+:
+    public flowModel
+{
+public:
+
+    TypeName("none");
+
+    noFlow(const fvMesh& mesh, const dictionary& dict);
+
+    vector superficialVelocity() const override { return Zero; }
+
+    void evolve() override {}
+};
+
+} // End namespace flowModels
+} // End namespace Foam
+
+#endif

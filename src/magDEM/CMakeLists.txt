@@ -1,0 +1,5 @@
+# magDEM: the DEM engine. Plain C++17 + Eigen; no OpenFOAM header anywhere.
+file(GLOB_RECURSE MAGDEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(magDEM SHARED ${MAGDEM_SOURCES})
+target_include_directories(magDEM PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_link_libraries(magDEM PUBLIC Eigen3::Eigen)

@@ -1,0 +1,37 @@
+// magDEM: particle storage as a structure of arrays.
+//
+// Each attribute is its own contiguous array so that force kernels stream
+// only what they read. Particles are polydisperse (one diameter each) and
+// keep a stable id through spatial sorting.
+#pragma once
+
+#include "magDEM/core/Types.hpp"
+
+#include <vector>
+
+namespace magDEM {
+
+struct Particles {
+    std::vector<ParticleId> id;
+    std::vector<Vec3> position;   // m
+    std::vector<Vec3> velocity;   // m/s
+    std::vector<Vec3> force;      // N, total force of the current evaluation
+    std::vector<double> diameter; // m
+    std::vector<double> mass;     // kg
+    std::vector<unsigned char> frozen; // 1: held fixed (velocity zero, not integrated)
+    ParticleId nextId = 0;             // id given to the next added particle
+
+    Index size() const { return static_cast<Index>(position.size()); }
+
+    void reserve(Index n);
+    // Append a particle of diameter d and solid density rho; returns its index.
+    Index add(const Vec3& x, double d, double rho, const Vec3& v = Vec3::Zero());
+    void clearForces();
+
+    // Reorder every attribute by `order` (new index k takes old index order[k]).
+    void permute(const std::vector<Index>& order);
+};
+
+double sphereVolume(double d);
+
+} // namespace magDEM

@@ -1,0 +1,12 @@
+# Case-level tests: copy a tutorial (or a test case) to a scratch folder,
+# shorten it, run it with the project's environment and check its output.
+set(CASE_TEST_DRIVER ${CMAKE_CURRENT_SOURCE_DIR}/runCaseTest)
+
+function(add_case_test name script)
+  add_test(NAME ${name}
+    COMMAND bash ${CASE_TEST_DRIVER} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+            ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(${name} PROPERTIES LABELS "case" TIMEOUT 600 ${ARGN})
+endfunction()
+
+add_case_test(case.magFiltFoamTimeLoop timeLoop.sh)
