@@ -13,3 +13,5 @@ IOdictionary magDEMProperties
 );
 
 autoPtr<flowModel> flow(flowModel::New(mesh, magDEMProperties));
+
+magDEMCloud particles(mesh, magDEMProperties);

@@ -13,6 +13,7 @@ Description
 
 #include "fvCFD.H"
 #include "flowModel.H"
+#include "magDEMCloud.H"
 
 int main(int argc, char *argv[])
 {
@@ -26,6 +27,8 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
     #include "createFields.H"
 
+    particles.write();
+
     Info<< "\nStarting time loop\n" << endl;
 
     while (runTime.loop())
@@ -33,8 +36,15 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         flow->evolve();
+        particles.setLiquidVelocity(flow->superficialVelocity());
+        particles.evolve(runTime.deltaTValue());
+        particles.report();
 
         runTime.write();
+        if (runTime.writeTime())
+        {
+            particles.write();
+        }
 
         runTime.printExecutionTime(Info);
     }

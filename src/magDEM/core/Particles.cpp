@@ -33,26 +33,16 @@ void Particles::clearForces()
     for (auto& f : force) f.setZero();
 }
 
-namespace {
-template <class T>
-void applyOrder(std::vector<T>& values, const std::vector<Index>& order)
-{
-    std::vector<T> sorted;
-    sorted.reserve(values.size());
-    for (Index k : order) sorted.push_back(values[k]);
-    values.swap(sorted);
-}
-} // namespace
 
 void Particles::permute(const std::vector<Index>& order)
 {
-    applyOrder(id, order);
-    applyOrder(position, order);
-    applyOrder(velocity, order);
-    applyOrder(force, order);
-    applyOrder(diameter, order);
-    applyOrder(mass, order);
-    applyOrder(frozen, order);
+    permuteValues(id, order);
+    permuteValues(position, order);
+    permuteValues(velocity, order);
+    permuteValues(force, order);
+    permuteValues(diameter, order);
+    permuteValues(mass, order);
+    permuteValues(frozen, order);
 }
 
 } // namespace magDEM

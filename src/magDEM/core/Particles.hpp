@@ -34,4 +34,14 @@ struct Particles {
 
 double sphereVolume(double d);
 
+// Reorder values so that new index k holds old index order[k].
+template <class T>
+void permuteValues(std::vector<T>& values, const std::vector<Index>& order)
+{
+    std::vector<T> sorted;
+    sorted.reserve(values.size());
+    for (Index k : order) sorted.push_back(values[k]);
+    values.swap(sorted);
+}
+
 } // namespace magDEM

@@ -1,0 +1,97 @@
+#include "magDEMCloud.H"
+#include "readMagDEMSettings.H"
+#include "Time.H"
+
+#include "magDEM/scene/ForceAudit.hpp"
+
+#include <sstream>
+
+namespace
+{
+
+// Run a DEM call; turn its exceptions into OpenFOAM fatal errors.
+template<class Call>
+void guarded(const char* what, Call&& call)
+{
+    try
+    {
+        call();
+    }
+    catch (const magDEM::InstabilityError& e)
+    {
+        FatalErrorInFunction
+            << "magDEM became unstable while " << what << ":" << Foam::nl
+            << e.what() << Foam::exit(Foam::FatalError);
+    }
+    catch (const std::exception& e)
+    {
+        FatalErrorInFunction
+            << "magDEM error while " << what << ": " << e.what()
+            << Foam::exit(Foam::FatalError);
+    }
+}
+
+} // End anonymous namespace
+
+
+Foam::magDEMCloud::magDEMCloud(const fvMesh& mesh, const dictionary& dict)
+:
+    mesh_(mesh),
+    writer_(mesh.time().path()/"VTK", "particles")
+{
+    const magDEM::SceneSettings settings = magDEMInput::readSceneSettings(dict, mesh);
+    magDEM::Particles particles =
+        magDEMInput::readInitialParticles(dict, settings, mesh.time().path());
+
+    guarded("building the scene", [&]
+    {
+        simulation_ = std::make_unique<magDEM::Simulation>(settings, std::move(particles));
+    });
+
+    const auto& sim = *simulation_;
+    double meanDiameter = 0;
+    for (double d : sim.particles().diameter) meanDiameter += d;
+    meanDiameter /= sim.particles().size();
+
+    std::ostringstream audit;
+    magDEM::auditForces(sim.settings(), meanDiameter).print(audit);
+    const auto toVector = [](const magDEM::Vec3& v) { return vector(v.x(), v.y(), v.z()); };
+    Info<< "magDEM: " << sim.particles().size() << " particles in box "
+        << toVector(sim.domain().lo) << " - " << toVector(sim.domain().hi)
+        << " m (periodic x " << sim.domain().periodicX << ", y "
+        << sim.domain().periodicY << ")" << nl
+        << "magDEM: integrator " << sim.settings().integration.integrator
+        << ", time step " << sim.timeStep() << " s, contact force scale "
+        << sim.settings().contact.forceScale << " N" << nl
+        << audit.str().c_str() << endl;
+}
+
+
+void Foam::magDEMCloud::evolve(scalar deltaT)
+{
+    guarded("advancing the particles", [&] { simulation_->advance(deltaT); });
+}
+
+
+void Foam::magDEMCloud::write()
+{
+    guarded("writing the particles", [&]
+    {
+        writer_.write(simulation_->particles(), mesh_.time().value());
+    });
+}
+
+
+void Foam::magDEMCloud::report() const
+{
+    const auto& sim = *simulation_;
+    Info<< "magDEM: t = " << sim.time() << " s, steps " << sim.stepCount()
+        << ", pairs " << sim.neighbourList().pairCount()
+        << ", rebuilds " << sim.neighbourList().rebuildCount() << endl;
+}
+
+
+void Foam::magDEMCloud::setLiquidVelocity(const vector& u)
+{
+    simulation_->setLiquidVelocity(magDEM::Vec3(u.x(), u.y(), u.z()));
+}

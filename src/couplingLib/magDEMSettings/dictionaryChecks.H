@@ -1,0 +1,53 @@
+/*---------------------------------------------------------------------------*\
+Description
+    Reading entries with a range check. On a missing or out-of-range entry
+    the error names the dictionary, the entry and the expected range, in
+    OpenFOAM's FatalIOError style (file and line of the dictionary).
+
+SourceFiles
+    dictionaryChecks.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef dictionaryChecks_H
+#define dictionaryChecks_H
+
+#include "dictionary.H"
+#include "wordList.H"
+
+namespace Foam
+{
+namespace magDEMInput
+{
+
+//- Required scalar in [lo, hi]
+scalar checkedScalar(const dictionary& dict, const word& key, scalar lo, scalar hi);
+
+//- Optional scalar in [lo, hi], default when absent
+scalar checkedScalar
+(
+    const dictionary& dict, const word& key, scalar lo, scalar hi, scalar deflt
+);
+
+//- Optional integer in [lo, hi]
+label checkedLabel(const dictionary& dict, const word& key, label lo, label hi, label deflt);
+
+//- Optional word among the valid ones
+word checkedWord
+(
+    const dictionary& dict, const word& key, const wordList& valid, const word& deflt
+);
+
+//- Sub-dictionary, or an empty one when absent (all entries default)
+dictionary optionalDict(const dictionary& dict, const word& key);
+
+//- A word entry that is not in valid: fatal error listing the valid ones
+void unknownName
+(
+    const dictionary& dict, const word& key, const word& given, const wordList& valid
+);
+
+} // End namespace magDEMInput
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,231 @@
+#include "readMagDEMSettings.H"
+#include "dictionaryChecks.H"
+#include "cyclicPolyPatch.H"
+#include "Switch.H"
+
+#include "magDEM/integrators/Integrator.hpp"
+#include "magDEM/scene/Insertion.hpp"
+
+#include <stdexcept>
+
+namespace
+{
+
+using namespace Foam;
+using namespace Foam::magDEMInput;
+
+const scalar great = 1e300;
+
+magDEM::Vec3 toVec3(const vector& v) { return magDEM::Vec3(v.x(), v.y(), v.z()); }
+
+wordList toWordList(const std::vector<std::string>& names)
+{
+    wordList words(label(names.size()));
+    forAll(words, i) { words[i] = names[i]; }
+    return words;
+}
+
+// Periodic axes: a cyclic patch whose normal is along x (or y).
+void readDomain(const fvMesh& mesh, magDEM::Domain& domain)
+{
+    const boundBox& bb = mesh.bounds();
+    domain.lo = toVec3(bb.min());
+    domain.hi = toVec3(bb.max());
+    domain.periodicX = domain.periodicY = false;
+    for (const polyPatch& patch : mesh.boundaryMesh())
+    {
+        if (!isA<cyclicPolyPatch>(patch) || patch.empty()) continue;
+        const vector n = patch.faceAreas()[0]/mag(patch.faceAreas()[0]);
+        if (mag(n.x()) > 0.99) domain.periodicX = true;
+        if (mag(n.y()) > 0.99) domain.periodicY = true;
+    }
+}
+
+void readForceModels(const dictionary& dict, magDEM::ModelSelection& m)
+{
+    const wordList valid
+    {
+        "gravity", "drag", "magneticGradient", "vanDerWaals", "doubleLayer",
+        "dipole", "contact"
+    };
+    const wordList chosen(dict.get<wordList>("forceModels"));
+    m = magDEM::ModelSelection{};
+    m.gravity = m.drag = m.magneticGradient = m.vanDerWaals = false;
+    m.doubleLayer = m.dipole = m.contact = false;
+    for (const word& name : chosen)
+    {
+        if (name == "gravity") m.gravity = true;
+        else if (name == "drag") m.drag = true;
+        else if (name == "magneticGradient") m.magneticGradient = true;
+        else if (name == "vanDerWaals") m.vanDerWaals = true;
+        else if (name == "doubleLayer") m.doubleLayer = true;
+        else if (name == "dipole") m.dipole = true;
+        else if (name == "contact") m.contact = true;
+        else unknownName(dict, "forceModels", name, valid);
+    }
+}
+
+void readMaterial(const dictionary& parent, magDEM::SceneSettings& s)
+{
+    const dictionary dict(optionalDict(parent, "material"));
+    s.solidDensity = checkedScalar(dict, "solidDensity", 1.0, 1e5, s.solidDensity);
+    s.liquidDensity = checkedScalar(dict, "liquidDensity", 0.0, 1e5, s.liquidDensity);
+    s.viscosity = checkedScalar(dict, "viscosity", 1e-7, 1e3, s.viscosity);
+    s.gravity = toVec3(parent.getOrDefault<vector>("gravity", vector(0, 0, -9.81)));
+}
+
+void readField(const dictionary& parent, magDEM::SceneSettings& s)
+{
+    const dictionary dict(optionalDict(parent, "magneticField"));
+    s.field.fluxDensity = checkedScalar(dict, "B", 0.0, 10.0, 0.0);
+    // the apparatus of the source: grad B = 38.2 1/m * B
+    s.field.gradient = checkedScalar(dict, "gradB", -1e4, 1e4, 38.2*s.field.fluxDensity);
+    const vector direction = dict.getOrDefault<vector>("direction", vector(0, 0, 1));
+    if (mag(direction) < SMALL)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'direction' of dictionary " << dict.name()
+            << " must be a non-zero vector" << exit(FatalIOError);
+    }
+    s.field.direction = toVec3(direction/mag(direction));
+
+    const dictionary mag(optionalDict(parent, "magnetisation"));
+    s.magnetisationLaw = checkedWord
+    (
+        mag, "law", toWordList(magDEM::magnetisationLawNames()), "langevin"
+    );
+    auto& langevin = s.magnetisation.langevin;
+    langevin.saturation = checkedScalar(mag, "saturation", 0.0, 1e4, langevin.saturation);
+    langevin.initialSusceptibility = checkedScalar
+    (
+        mag, "initialSusceptibility", 1e-9, 1e6, langevin.initialSusceptibility
+    );
+    if (s.magnetisationLaw == "tabulated")
+    {
+        const List<Tuple2<scalar, scalar>> table(mag.get<List<Tuple2<scalar, scalar>>>("table"));
+        s.magnetisation.tabulated.points.clear();
+        for (const auto& row : table)
+        {
+            s.magnetisation.tabulated.points.push_back({row.first(), row.second()});
+        }
+    }
+    s.dipoleMagnetisationFraction = checkedScalar(mag, "dipoleFraction", 0.0, 1.0, 0.39);
+}
+
+void readPairLaws(const dictionary& parent, magDEM::SceneSettings& s)
+{
+    const dictionary vdw(optionalDict(parent, "vanDerWaalsProps"));
+    s.vanDerWaals.hamaker = checkedScalar(vdw, "hamaker", 0.0, 1e-17, s.vanDerWaals.hamaker);
+    s.vanDerWaals.minimumGap = checkedScalar(vdw, "minimumGap", 1e-12, 1e-6, s.vanDerWaals.minimumGap);
+
+    const dictionary dl(optionalDict(parent, "doubleLayerProps"));
+    auto& p = s.doubleLayer;
+    p.zetaPotential = checkedScalar(dl, "zetaPotential", -1.0, 1.0, p.zetaPotential);
+    p.ionConcentration = checkedScalar(dl, "ionConcentration", 1e-12, 10.0, p.ionConcentration);
+    p.valence = checkedLabel(dl, "valence", 1, 4, p.valence);
+    p.relativePermittivity = checkedScalar(dl, "relativePermittivity", 1.0, 1e3, p.relativePermittivity);
+    p.temperature = checkedScalar(dl, "temperature", 1.0, 1e4, p.temperature);
+    p.minimumGap = s.vanDerWaals.minimumGap;
+
+    const dictionary c(optionalDict(parent, "contactProps"));
+    auto& k = s.contact;
+    const word stiffness = checkedWord(c, "stiffness", {"forceScale", "youngsModulus"}, "forceScale");
+    k.stiffness = stiffness == "forceScale"
+        ? magDEM::Contact::Stiffness::forceScale
+        : magDEM::Contact::Stiffness::youngsModulus;
+    // forceScale 'auto' (or absent): the largest force of the audit (S8)
+    if (c.found("forceScale") && c.get<word>("forceScale") != "auto")
+    {
+        k.forceScale = checkedScalar(c, "forceScale", 1e-30, great);
+    }
+    else
+    {
+        k.forceScale = 0;
+    }
+    k.allowedOverlapFraction = checkedScalar(c, "allowedOverlapFraction", 1e-6, 0.5, k.allowedOverlapFraction);
+    k.dampingCoefficient = checkedScalar(c, "dampingCoefficient", 0.0, 10.0, k.dampingCoefficient);
+    k.youngsModulus = checkedScalar(c, "youngsModulus", 1.0, 1e13, k.youngsModulus);
+    k.poissonRatio = checkedScalar(c, "poissonRatio", 0.0, 0.5, k.poissonRatio);
+    k.restitution = checkedScalar(c, "restitution", 1e-6, 1.0, k.restitution);
+    k.muStatic = checkedScalar(c, "muStatic", 0.0, 10.0, k.muStatic);
+    k.muDynamic = checkedScalar(c, "muDynamic", 0.0, k.muStatic, k.muDynamic);
+}
+
+void readNumerics(const dictionary& parent, magDEM::SceneSettings& s)
+{
+    const dictionary nb(optionalDict(parent, "neighbourSearch"));
+    s.neighbours.cutoffDiameters = checkedScalar(nb, "cutoffDiameters", 1.0, 20.0, s.neighbours.cutoffDiameters);
+    s.neighbours.skinDiameters = checkedScalar(nb, "skinDiameters", 0.0, 5.0, s.neighbours.skinDiameters);
+
+    const dictionary in(optionalDict(parent, "integration"));
+    auto& i = s.integration;
+    i.integrator = checkedWord(in, "integrator", toWordList(magDEM::integratorNames()), i.integrator);
+    i.timeStep = checkedScalar(in, "timeStep", 0.0, 1.0, 0.0);
+    i.timeStepFactor = checkedScalar(in, "timeStepFactor", 1e-6, 10.0, i.timeStepFactor);
+    i.slowInterval = checkedLabel(in, "slowInterval", 1, 1000000, i.slowInterval);
+
+    const dictionary w(optionalDict(parent, "walls"));
+    s.walls.filterMedium = w.getOrDefault<Switch>("filterMedium", true);
+    s.walls.liquidSurface = w.getOrDefault<Switch>("liquidSurface", true);
+}
+
+} // End anonymous namespace
+
+
+magDEM::SceneSettings Foam::magDEMInput::readSceneSettings
+(
+    const dictionary& dict,
+    const fvMesh& mesh
+)
+{
+    magDEM::SceneSettings s;
+    readDomain(mesh, s.domain);
+    readForceModels(dict, s.models);
+    readMaterial(dict, s);
+    readField(dict, s);
+    readPairLaws(dict, s);
+    readNumerics(dict, s);
+    return s;
+}
+
+
+magDEM::Particles Foam::magDEMInput::readInitialParticles
+(
+    const dictionary& parent,
+    const magDEM::SceneSettings& settings,
+    const fileName& caseDir
+)
+{
+    const dictionary& dict = parent.subDict("particles");
+    const word insertion = checkedWord(dict, "insertion", {"random", "file"}, "random");
+    try
+    {
+        if (insertion == "file")
+        {
+            fileName path(dict.get<fileName>("file"));
+            path.expand();
+            if (!path.isAbsolute()) path = caseDir/path;
+            return magDEM::readPositions(path, settings.solidDensity);
+        }
+        magDEM::InsertionSettings in;
+        in.diameter = checkedScalar(dict, "diameter", 1e-9, 1.0);
+        in.diameterSpread = checkedScalar(dict, "diameterSpread", 0.0, 0.99, 0.0);
+        in.solidDensity = settings.solidDensity;
+        in.count = checkedLabel(dict, "count", 0, labelMax, 0);
+        if (in.count == 0)
+        {
+            in.solidFraction = checkedScalar(dict, "solidFraction", 1e-9, 0.38);
+        }
+        in.seed = checkedLabel(dict, "seed", 0, labelMax, 1);
+        in.zMin = checkedScalar(dict, "zMin", -great, great, settings.domain.lo.z());
+        in.zMax = checkedScalar(dict, "zMax", -great, great, settings.domain.hi.z());
+        return magDEM::insertRandom(settings.domain, in);
+    }
+    catch (const std::exception& e)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Cannot create the particles of dictionary " << dict.name()
+            << ": " << e.what() << exit(FatalIOError);
+    }
+    return magDEM::Particles();
+}

@@ -1,0 +1,46 @@
+// magDEM: a small, portable random number generator (SplitMix64 seeding a
+// xoshiro256** stream). Same seed, same sequence on every platform and
+// standard library, which std::uniform_real_distribution does not promise.
+#pragma once
+
+#include <cstdint>
+
+namespace magDEM {
+
+class Random {
+public:
+    explicit Random(std::uint64_t seed)
+    {
+        for (auto& s : state_) s = splitMix64(seed);
+    }
+
+    std::uint64_t next()
+    {
+        const std::uint64_t result = rotl(state_[1] * 5, 7) * 9;
+        const std::uint64_t t = state_[1] << 17;
+        state_[2] ^= state_[0];
+        state_[3] ^= state_[1];
+        state_[1] ^= state_[2];
+        state_[0] ^= state_[3];
+        state_[2] ^= t;
+        state_[3] = rotl(state_[3], 45);
+        return result;
+    }
+
+    // Uniform in [0, 1) with 53 random bits.
+    double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
+    double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+
+private:
+    static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+    static std::uint64_t splitMix64(std::uint64_t& x)
+    {
+        std::uint64_t z = (x += 0x9e3779b97f4a7c15ULL);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+        return z ^ (z >> 31);
+    }
+    std::uint64_t state_[4];
+};
+
+} // namespace magDEM

@@ -1,0 +1,33 @@
+// magDEM: velocity Verlet with the linear drag integrated exactly.
+//
+// Strang splitting of  dv/dt = a + gamma (u - v),  gamma = beta/m:
+//   v_{n+1/2} = E(v_n, a_n, h/2);  x_{n+1} = x_n + h v_{n+1/2};
+//   a_{n+1} = F(x_{n+1}, v_{n+1/2})/m;  v_{n+1} = E(v_{n+1/2}, a_{n+1}, h/2)
+// with the exact solution for constant a and u over a time s
+//   E(v, a, s) = v exp(-gamma s) + (gamma u + a) s phi1(gamma s),
+//   phi1(z) = (1 - exp(-z))/z.
+// Without drag it is velocity Verlet (second order, symplectic); for
+// gamma h >> 1 it relaxes to the terminal velocity u + a/gamma without the
+// explicit stability limit h < 2/gamma (doc/theory/integrators.md, eq. I3).
+#pragma once
+
+#include "magDEM/integrators/Integrator.hpp"
+
+namespace magDEM {
+
+class ExponentialVerlet final : public Integrator {
+public:
+    const char* name() const override { return "exponentialVerlet"; }
+    void beginStep(Particles& p, const LinearDrag& drag, double dt) override;
+    void endStep(Particles& p, const LinearDrag& drag, double dt) override;
+    void permute(const std::vector<Index>&) override {}
+    void reset() override {}
+
+private:
+    static void halfKick(Particles& p, const LinearDrag& drag, double halfStep);
+};
+
+// phi1(z) = (1 - exp(-z))/z, accurate also for z -> 0.
+double phi1(double z);
+
+} // namespace magDEM

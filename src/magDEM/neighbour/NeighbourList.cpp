@@ -1,0 +1,151 @@
+// magDEM: Verlet half neighbour list; the algorithm is described in
+// NeighbourList.hpp.
+#include "magDEM/neighbour/NeighbourList.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+namespace magDEM {
+
+// From this many particles in its own cell on, a particle's row is searched
+// cell by cell with a binary search for j > i (halves the distance tests);
+// below it, merged slot ranges with an index test cost less per cell.
+Index denseCellPopulation = 6;
+
+NeighbourList::NeighbourList(double cutoff, double skin, bool withHistory)
+    : cutoff_(cutoff), skin_(skin), withHistory_(withHistory)
+{
+    if (!(cutoff > 0.0) || !std::isfinite(cutoff) || !(skin >= 0.0) || !std::isfinite(skin)) {
+        std::ostringstream msg;
+        msg << "magDEM::NeighbourList: need cutoff > 0 and skin >= 0 (finite, metres), got cutoff = "
+            << cutoff << " m, skin = " << skin << " m";
+        throw std::invalid_argument(msg.str());
+    }
+}
+
+void NeighbourList::checkDomain(const Domain& domain) const
+{
+    const Vec3 L = domain.length();
+    const bool periodic[2] = {domain.periodicX, domain.periodicY};
+    for (int a = 0; a < 2; ++a) {
+        if (!periodic[a] || L[a] >= 2.0 * listRadius()) continue;
+        std::ostringstream msg;
+        msg << "magDEM::NeighbourList: the periodic box length along " << "xy"[a] << " is "
+            << L[a] << " m but must be at least 2 * list radius = 2 * (cutoff + skin) = 2 * "
+            << listRadius() << " m = " << 2.0 * listRadius()
+            << " m, so that the minimum image is the only periodic image within the list "
+               "radius; enlarge the box or reduce the cutoff or the skin";
+        throw std::invalid_argument(msg.str());
+    }
+}
+
+void NeighbourList::build(const Particles& particles, const Domain& domain)
+{
+    checkDomain(domain);
+    const Index n = particles.size();
+
+    if (withHistory_ && built_)
+        transfer_.collect(offsets_, neighbours_, history_, refIds_, particles.id);
+    else
+        transfer_.clear();
+
+    cells_.build(particles.position, domain, listRadius());
+    const double r2 = listRadius() * listRadius();
+    const Index* const slotIndex = cells_.binnedIndex().data();
+    const double* const bx = cells_.binnedX().data();
+    const double* const by = cells_.binnedY().data();
+    const double* const bz = cells_.binnedZ().data();
+
+    offsets_.resize(n + 1);
+    offsets_[0] = 0;
+    neighbours_.clear();
+    history_.clear();
+
+    for (Index i = 0; i < n; ++i) {
+        const Index si = cells_.slotOf(i);
+        const double xi = bx[si], yi = by[si], zi = bz[si];
+        const Vec3 xyz(xi, yi, zi);
+        Index found = 0;
+
+        // Append to the row every slot s in [begin, end) within the list
+        // radius of i (through the image shift) whose index passes j > i;
+        // branchless: write always, advance only on a hit.
+        auto scan = [&](Index begin, Index end, double sx, double sy, auto testIndex) {
+            if (rowScratch_.size() < static_cast<std::size_t>(found + end - begin))
+                rowScratch_.resize(2 * static_cast<std::size_t>(found + end - begin));
+            Index* const out = rowScratch_.data();
+            const double ax = xi - sx, ay = yi - sy;
+            for (Index s = begin; s < end; ++s) {
+                const double dx = bx[s] - ax, dy = by[s] - ay, dz = bz[s] - zi;
+                const Index j = slotIndex[s];
+                out[found] = j;
+                if constexpr (decltype(testIndex)::value)
+                    found += (dx * dx + dy * dy + dz * dz < r2) & (j > i);
+                else
+                    found += (dx * dx + dy * dy + dz * dz < r2);
+            }
+        };
+
+        const Index ci = cells_.cellOf(i);
+        if (cells_.cellEnd(ci) - cells_.cellBegin(ci) >= denseCellPopulation) {
+            // Crowded cells: a binary search in each (ascending) cell skips
+            // the j <= i half of the candidates.
+            cells_.forEachCellNear(ci, xyz, listRadius(), [&](Index c, double sx, double sy) {
+                const Index end = cells_.cellEnd(c);
+                const Index begin = static_cast<Index>(
+                    std::upper_bound(slotIndex + cells_.cellBegin(c), slotIndex + end, i) -
+                    slotIndex);
+                scan(begin, end, sx, sy, std::false_type{});
+            });
+        } else {
+            // Sparse cells: fewer, longer scans over merged x runs of cells.
+            cells_.forEachRangeNear(ci, xyz, listRadius(),
+                                    [&](Index begin, Index end, double sx, double sy) {
+                                        scan(begin, end, sx, sy, std::true_type{});
+                                    });
+        }
+
+        if (neighbours_.size() + found > static_cast<std::size_t>(std::numeric_limits<Index>::max()))
+            throw std::length_error("magDEM::NeighbourList: more pairs than Index can count");
+        neighbours_.insert(neighbours_.end(), rowScratch_.begin(), rowScratch_.begin() + found);
+        offsets_[i + 1] = static_cast<Index>(neighbours_.size());
+
+        if (withHistory_) {
+            history_.resize(neighbours_.size(), Vec3::Zero());
+            transfer_.restoreRow(i, neighbours_.data() + offsets_[i], found,
+                                 history_.data() + offsets_[i]);
+        }
+    }
+
+    domain_ = domain;
+    refPositions_ = particles.position;
+    refIds_ = particles.id;
+    built_ = true;
+    ++rebuilds_;
+}
+
+bool NeighbourList::needsRebuild(const Particles& particles) const
+{
+    if (!built_ || particles.position.size() != refPositions_.size()) return true;
+    if (particles.id != refIds_) return true; // re-sorted or replaced
+    const double limit2 = 0.25 * skin_ * skin_;
+    const Index n = particles.size();
+    for (Index i = 0; i < n; ++i) {
+        const Vec3 d = domain_.minimumImage(particles.position[i] - refPositions_[i]);
+        if (d.squaredNorm() > limit2) return true;
+    }
+    return false;
+}
+
+bool NeighbourList::update(const Particles& particles, const Domain& domain, bool forceRebuild)
+{
+    if (!forceRebuild && !needsRebuild(particles)) return false;
+    build(particles, domain);
+    return true;
+}
+
+} // namespace magDEM

@@ -1,0 +1,102 @@
+// magDEM: Verlet half neighbour list with per-pair contact history.
+//
+// Storage (CSR, each pair once, i < j by storage index):
+//     for (Index i = 0; i < n; ++i)
+//         for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+//             const Index j = neighbours[k];
+//             const Vec3 d = domain.minimumImage(x[i] - x[j]);
+//             ... history[k] is the pair's tangential displacement ...
+//         }
+// The minimum image is the right one because the periodic box lengths must
+// be >= 2 * listRadius (checked by build()).
+//
+// Algorithm
+//   build(): linked cells of edge >= listRadius = cutoff + skin
+//     (LinkedCells.hpp). Row i scans the 27-cell stencil of i's cell; a
+//     binary search skips the slots j <= i of each (ascending) cell, so every
+//     pair is tested once, then a branchless compaction keeps the j with
+//     |x_i - x_j|^2 < listRadius^2. When the particles are spatially sorted
+//     (SpatialSort.hpp) the rows and the cells are local in memory.
+//   needsRebuild(): true once any particle moved more than skin / 2 since the
+//     last build (displacements by minimum image, so wrapping a particle
+//     across a periodic face is no motion), or the particle count or storage
+//     order (ids) changed. Between rebuilds every pair closer than `cutoff`
+//     is then in the list: it was closer than cutoff + skin at the build.
+//   History: one Vec3 per list entry, zero for a new pair. A rebuild carries
+//     every nonzero entry to the same pair of particle ids in the new list
+//     (HistoryTransfer.hpp); a pair that left the list loses its history.
+//     Reset an entry (contact opened) by writing zero: resetHistory(k).
+//
+// Usage
+//     NeighbourList list(cutoff, skin);    // metres, centre to centre
+//     list.update(particles, domain);      // each step: rebuilds when needed
+//     list.update(particles, domain, true); // forced (slow cadence, resort)
+#pragma once
+
+#include "magDEM/core/Domain.hpp"
+#include "magDEM/core/Particles.hpp"
+#include "magDEM/core/Types.hpp"
+#include "magDEM/neighbour/HistoryTransfer.hpp"
+#include "magDEM/neighbour/LinkedCells.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace magDEM {
+
+class NeighbourList {
+public:
+    // cutoff > 0 and skin >= 0 in metres. Without history, history() stays
+    // empty (e.g. for a long-range list that has no contact forces).
+    NeighbourList(double cutoff, double skin, bool withHistory = true);
+
+    // Rebuild from scratch, carrying history over by particle ids. Throws
+    // std::invalid_argument if a periodic box length is < 2 * listRadius().
+    void build(const Particles& particles, const Domain& domain);
+
+    // True if the list may miss a pair closer than cutoff (see above).
+    bool needsRebuild(const Particles& particles) const;
+
+    // Build if forced or needed; returns whether it built.
+    bool update(const Particles& particles, const Domain& domain, bool forceRebuild = false);
+
+    double cutoff() const { return cutoff_; }
+    double skin() const { return skin_; }
+    double listRadius() const { return cutoff_ + skin_; }
+    bool withHistory() const { return withHistory_; }
+
+    const std::vector<Index>& offsets() const { return offsets_; }
+    const std::vector<Index>& neighbours() const { return neighbours_; }
+    std::vector<Vec3>& history() { return history_; }
+    const std::vector<Vec3>& history() const { return history_; }
+    void resetHistory(Index k) { history_[k].setZero(); }
+
+    Index particleCount() const { return static_cast<Index>(refIds_.size()); }
+    Index pairCount() const { return static_cast<Index>(neighbours_.size()); }
+    std::int64_t rebuildCount() const { return rebuilds_; } // builds so far
+    const LinkedCells& cells() const { return cells_; }
+
+private:
+    void checkDomain(const Domain& domain) const;
+
+    double cutoff_;
+    double skin_;
+    bool withHistory_;
+
+    std::vector<Index> offsets_;
+    std::vector<Index> neighbours_;
+    std::vector<Vec3> history_;
+
+    // State of the last build, for needsRebuild() and the history carry-over.
+    bool built_ = false;
+    Domain domain_;
+    std::vector<Vec3> refPositions_;
+    std::vector<ParticleId> refIds_;
+    std::int64_t rebuilds_ = 0;
+
+    LinkedCells cells_;
+    HistoryTransfer transfer_;
+    std::vector<Index> rowScratch_;
+};
+
+} // namespace magDEM

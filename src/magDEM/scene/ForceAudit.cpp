@@ -1,0 +1,91 @@
+#include "magDEM/scene/ForceAudit.hpp"
+
+#include "magDEM/forces/Dipole.hpp"
+#include "magDEM/forces/External.hpp"
+#include "magDEM/magnetisation/MagnetisationFactory.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <ostream>
+
+namespace magDEM {
+
+ForceAudit auditForces(const SceneSettings& s, double d)
+{
+    ForceAudit audit;
+    audit.diameter = d;
+    audit.fluxDensity = s.field.fluxDensity;
+    audit.massMagnetisation = makeMagnetisationLaw(s.magnetisationLaw, s.magnetisation)->massMagnetisation(s.field.fluxDensity);
+    audit.liquidSpeed = s.auditLiquidSpeed;
+    const double a = 0.5 * d;
+    const double rContact = d + s.vanDerWaals.minimumGap;
+    const double rCut = s.neighbours.cutoffDiameters * d;
+    audit.cutoff = rCut;
+    const auto& m = s.models;
+
+    const GravityBuoyancy gravity{{s.solidDensity, s.liquidDensity, s.gravity}};
+    audit.rows.push_back({"gravityBuoyancy", m.gravity, gravity.force(d).norm(), 0.0});
+    const MagneticGradient gradient{{s.solidDensity, s.field.gradient * s.field.direction}};
+    audit.rows.push_back({"magneticGradient", m.magneticGradient,
+                          gradient.force(d, audit.massMagnetisation).norm(), 0.0});
+    const StokesDrag stokes{{s.viscosity}};
+    audit.dragAtLiquidSpeed = stokes.coefficient(d) * s.auditLiquidSpeed;
+    audit.rows.push_back({"drag", m.drag, audit.dragAtLiquidSpeed, 0.0});
+
+    const VanDerWaals vdw(s.vanDerWaals);
+    audit.rows.push_back({"vanDerWaals", m.vanDerWaals, std::abs(vdw.radialForce(rContact, a, a)),
+                          std::abs(vdw.radialForce(rCut, a, a))});
+    const DoubleLayer dl(s.doubleLayer);
+    audit.rows.push_back({"doubleLayer", m.doubleLayer, std::abs(dl.radialForce(rContact, a, a)),
+                          std::abs(dl.radialForce(rCut, a, a))});
+    const Dipole dipole;
+    const double moment = Dipole::moment(d, s.solidDensity, s.dipoleMagnetisationFraction * audit.massMagnetisation);
+    const Vec3 up = s.field.direction;
+    audit.rows.push_back({"dipole (head to tail)", m.dipole,
+                          dipole.forceAligned(rContact * up, moment, moment, up).norm(),
+                          dipole.forceAligned(rCut * up, moment, moment, up).norm()});
+    return audit;
+}
+
+double ForceAudit::largestActiveForce() const
+{
+    double largest = 0.0;
+    for (const auto& row : rows)
+        if (row.active) largest = std::max(largest, row.atContact);
+    return largest;
+}
+
+void ForceAudit::print(std::ostream& os) const
+{
+    const auto flags = os.flags();
+    os << "Force audit: d = " << diameter << " m, B = " << fluxDensity << " T, M(B) = "
+       << massMagnetisation << " A m^2/kg, pair cut-off " << cutoff << " m, liquid speed "
+       << liquidSpeed << " m/s\n";
+    os << "  " << std::left << std::setw(24) << "model" << std::setw(8) << "active" << std::right
+       << std::setw(14) << "at contact/N" << std::setw(14) << "at cut-off/N" << std::setw(14)
+       << "/ drag" << "\n";
+    os << std::scientific << std::setprecision(3);
+    for (const auto& row : rows) {
+        os << "  " << std::left << std::setw(24) << row.model << std::setw(8) << (row.active ? "yes" : "no")
+           << std::right << std::setw(14) << row.atContact << std::setw(14) << row.atCutoff;
+        if (dragAtLiquidSpeed > 0.0)
+            os << std::setw(14) << row.atContact / dragAtLiquidSpeed;
+        else
+            os << std::setw(14) << "-";
+        os << "\n";
+    }
+    os.flags(flags);
+}
+
+double resolveForceScale(const SceneSettings& s, double diameter)
+{
+    if (s.contact.forceScale > 0.0) return s.contact.forceScale;
+    const double largest = auditForces(s, diameter).largestActiveForce();
+    if (!(largest > 0.0))
+        throw std::invalid_argument("magDEM: contact forceScale is 'auto' but no active force gives a scale;"
+                                    " set contact forceScale [N] > 0");
+    return largest;
+}
+
+} // namespace magDEM

@@ -1,0 +1,36 @@
+// magDEM: initial particle configurations.
+//
+// Random sequential insertion: candidate centres drawn uniformly in the
+// region (at least one radius from the walls in z, periodic in x and y) are
+// accepted when they overlap no particle inserted before, until the target
+// count is reached. A grid of cells of the largest diameter makes each
+// overlap test local. Same seed, same configuration.
+#pragma once
+
+#include "magDEM/core/Domain.hpp"
+#include "magDEM/core/Particles.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace magDEM {
+
+struct InsertionSettings {
+    double diameter = 5e-6;            // mean diameter [m]
+    double diameterSpread = 0.0;       // relative half-width of a uniform size distribution
+    double solidDensity = 1400.0;      // [kg/m^3]
+    double solidFraction = 0.095;      // target c_v of the region (used when count == 0)
+    long count = 0;                    // number of particles (overrides solidFraction)
+    double zMin = 0.0, zMax = 0.0;     // region in z; zMax <= zMin: the whole domain
+    std::uint64_t seed = 1;
+    long maxAttemptsPerParticle = 100000;
+};
+
+// Throws std::runtime_error when the target cannot be reached (too dense for
+// random sequential insertion, whose jamming limit is about 0.38).
+Particles insertRandom(const Domain& domain, const InsertionSettings& settings);
+
+// Reads "x y z d" per line (m), '#' comments allowed; densities from rho.
+Particles readPositions(const std::string& path, double solidDensity);
+
+} // namespace magDEM

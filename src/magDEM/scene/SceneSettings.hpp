@@ -1,0 +1,74 @@
+// magDEM: every setting of a scene, in SI units, with the reference scene of
+// physics.md section 6 as defaults. The OpenFOAM side fills it from
+// constant/magDEMProperties; tests and benchmarks fill it directly.
+#pragma once
+
+#include "magDEM/core/Domain.hpp"
+#include "magDEM/forces/Contact.hpp"
+#include "magDEM/forces/DoubleLayer.hpp"
+#include "magDEM/forces/VanDerWaals.hpp"
+#include "magDEM/magnetisation/MagnetisationFactory.hpp"
+
+#include <string>
+#include <vector>
+
+namespace magDEM {
+
+// Which force models a scene uses. A model that is off costs nothing: no
+// pair loop runs for a switched-off pair force.
+struct ModelSelection {
+    bool gravity = true;          // (S1) gravity and buoyancy
+    bool drag = true;             // (S2) linear drag against the liquid
+    bool magneticGradient = true; // (S3) external gradient force
+    bool vanDerWaals = true;      // (S5)
+    bool doubleLayer = true;      // (S4)
+    bool dipole = true;           // (S6)
+    bool contact = true;          // (S7)-(S11) particle-particle and walls
+};
+
+struct MagneticField {
+    double fluxDensity = 0.0;           // |B| [T]
+    double gradient = 0.0;              // d|B|/dz [T/m], along `direction`
+    Vec3 direction = Vec3::UnitZ();     // field (and moment) direction
+};
+
+struct WallSettings {
+    bool filterMedium = true;   // contact wall at domain.lo.z, no sliding
+    bool liquidSurface = true;  // frictionless wall at domain.hi.z (moves with the filtrate)
+};
+
+struct IntegrationSettings {
+    std::string integrator = "exponentialVerlet"; // or "ABM3" (the source's)
+    double timeStep = 0.0;       // [s]; 0: from the mobility rule (S15)
+    double timeStepFactor = 0.2; // K of (S15)
+    int slowInterval = 100;      // steps between neighbour rebuilds / moment updates
+};
+
+struct NeighbourSettings {
+    double cutoffDiameters = 3.0; // pair cut-off, centre to centre, in mean diameters of the pair
+    double skinDiameters = 0.3;   // Verlet skin, in the largest diameter
+};
+
+struct SceneSettings {
+    Domain domain;
+    double solidDensity = 1400.0;  // rho_s [kg/m^3]
+    double liquidDensity = 1000.0; // rho_l [kg/m^3]
+    double viscosity = 1e-3;       // eta [Pa s]
+    Vec3 gravity{0.0, 0.0, -9.81}; // [m/s^2]
+
+    ModelSelection models;
+    MagneticField field;
+    std::string magnetisationLaw = "langevin"; // see magnetisationLawNames()
+    MagnetisationSettings magnetisation;       // parameters of each law
+    double dipoleMagnetisationFraction = 0.39; // M_eff / M for (S6)
+    VanDerWaals::Params vanDerWaals;
+    DoubleLayer::Params doubleLayer;
+    Contact::Params contact;
+    WallSettings walls;
+    IntegrationSettings integration;
+    NeighbourSettings neighbours;
+    // Liquid velocity used by the force audit to weigh drag [m/s].
+    double auditLiquidSpeed = 0.0;
+};
+
+} // namespace magDEM

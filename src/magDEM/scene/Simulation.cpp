@@ -1,0 +1,345 @@
+#include "magDEM/scene/Simulation.hpp"
+
+#include "magDEM/forces/External.hpp"
+#include "magDEM/neighbour/SpatialSort.hpp"
+#include "magDEM/scene/ForceAudit.hpp"
+#include "magDEM/scene/PairKernel.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+namespace magDEM {
+
+namespace {
+
+using PairKernel = double (*)(Particles&, const Domain&, NeighbourList&, const PairLaws&, double);
+
+template <unsigned Mask>
+constexpr PairKernel kernelFor()
+{
+    return &accumulatePairForces<(Mask & 1u) != 0, (Mask & 2u) != 0, (Mask & 4u) != 0,
+                                 (Mask & 8u) != 0>;
+}
+
+template <unsigned... Masks>
+constexpr std::array<PairKernel, sizeof...(Masks)> kernelTable(std::integer_sequence<unsigned, Masks...>)
+{
+    return {kernelFor<Masks>()...};
+}
+
+// All 16 combinations of (vdW, double layer, dipole, contact).
+constexpr auto pairKernels = kernelTable(std::make_integer_sequence<unsigned, 16>{});
+
+double largestDiameter(const Particles& p)
+{
+    double d = 0.0;
+    for (double di : p.diameter) d = std::max(d, di);
+    return d;
+}
+
+double meanDiameter(const Particles& p)
+{
+    double sum = 0.0;
+    for (double di : p.diameter) sum += di;
+    return sum / p.size();
+}
+
+bool anyPairForce(const ModelSelection& m)
+{
+    return m.vanDerWaals || m.doubleLayer || m.dipole || m.contact;
+}
+
+} // namespace
+
+namespace {
+// The settings with the contact force scale resolved ('auto' -> the audit).
+SceneSettings resolvedSettings(const SceneSettings& settings, const Particles& particles)
+{
+    if (particles.size() == 0) throw std::invalid_argument("magDEM: the scene has no particles");
+    SceneSettings resolved = settings;
+    resolved.magnetisation.langevin.solidDensity = settings.solidDensity;
+    resolved.contact.forceScale = resolveForceScale(resolved, meanDiameter(particles));
+    return resolved;
+}
+
+Contact::Params frictionlessContact(Contact::Params params)
+{
+    params.muStatic = params.muDynamic = 0.0;
+    return params;
+}
+} // namespace
+
+Simulation::Simulation(const SceneSettings& settings, Particles particles)
+    : settings_(resolvedSettings(settings, particles)),
+      particles_(std::move(particles)),
+      integrator_(makeIntegrator(settings.integration.integrator)),
+      magnetisationLaw_(makeMagnetisationLaw(settings_.magnetisationLaw, settings_.magnetisation)),
+      vanDerWaals_(settings_.vanDerWaals),
+      doubleLayer_(settings_.doubleLayer),
+      contact_(settings_.contact),
+      surfaceContact_(frictionlessContact(settings_.contact))
+{
+    const double dMax = largestDiameter(particles_);
+    const auto& models = settings_.models;
+    const bool longRange = models.vanDerWaals || models.doubleLayer || models.dipole;
+    cutoffFactor_ = longRange ? settings_.neighbours.cutoffDiameters : 1.0;
+    cutoffDistance_ = cutoffFactor_ * dMax;
+    neighbours_ = std::make_unique<NeighbourList>(cutoffDistance_,
+                                                  settings_.neighbours.skinDiameters * dMax);
+    wallHistory_.assign(particles_.size(), Vec3::Zero());
+    drag_.liquidVelocity.assign(particles_.size(), Vec3::Zero());
+    if (models.drag) {
+        const StokesDrag stokes{{settings_.viscosity}};
+        drag_.coefficient.resize(particles_.size());
+        for (Index i = 0; i < particles_.size(); ++i)
+            drag_.coefficient[i] = stokes.coefficient(particles_.diameter[i]);
+    }
+    updateMagnetisation();
+    timeStep_ = settings_.integration.timeStep > 0.0 ? settings_.integration.timeStep
+                                                     : mobilityTimeStep();
+    refreshSlowCadence();
+    computeForces();
+}
+
+Simulation::~Simulation() = default;
+
+double Simulation::mobilityTimeStep() const
+{
+    // (S15): dt = K 3 pi eta d delta* / F_max with the smallest diameter.
+    double dMin = particles_.diameter.front();
+    for (double d : particles_.diameter) dMin = std::min(dMin, d);
+    const double allowedOverlap = settings_.contact.allowedOverlapFraction * dMin;
+    return settings_.integration.timeStepFactor * 3.0 * constants::pi * settings_.viscosity * dMin
+           * allowedOverlap / settings_.contact.forceScale;
+}
+
+void Simulation::updateMagnetisation()
+{
+    magnetisation_ = magnetisationLaw_->massMagnetisation(settings_.field.fluxDensity);
+    const Index n = particles_.size();
+    externalForce_.assign(n, Vec3::Zero());
+    moment_.assign(n, 0.0);
+    const auto& models = settings_.models;
+    const GravityBuoyancy gravity{{settings_.solidDensity, settings_.liquidDensity, settings_.gravity}};
+    const MagneticGradient gradient{
+        {settings_.solidDensity, settings_.field.gradient * settings_.field.direction}};
+    const double dipoleMagnetisation = settings_.dipoleMagnetisationFraction * magnetisation_;
+    for (Index i = 0; i < n; ++i) {
+        const double d = particles_.diameter[i];
+        if (models.gravity) externalForce_[i] += gravity.force(d);
+        if (models.magneticGradient) externalForce_[i] += gradient.force(d, magnetisation_);
+        moment_[i] = Dipole::moment(d, settings_.solidDensity, dipoleMagnetisation);
+    }
+}
+
+void Simulation::setField(const MagneticField& field)
+{
+    settings_.field = field;
+    updateMagnetisation();
+}
+
+void Simulation::setLiquidVelocity(const Vec3& uniform)
+{
+    std::fill(drag_.liquidVelocity.begin(), drag_.liquidVelocity.end(), uniform);
+}
+
+void Simulation::setLiquidVelocity(const std::vector<Vec3>& perParticle)
+{
+    if (static_cast<Index>(perParticle.size()) != particles_.size())
+        throw std::invalid_argument("magDEM: one liquid velocity per particle expected");
+    drag_.liquidVelocity = perParticle;
+}
+
+void Simulation::setDragCoefficients(const std::vector<double>& beta)
+{
+    if (static_cast<Index>(beta.size()) != particles_.size())
+        throw std::invalid_argument("magDEM: one drag coefficient per particle expected");
+    drag_.coefficient = beta;
+}
+
+void Simulation::setLiquidSurface(double z) { settings_.domain.hi.z() = z; }
+
+void Simulation::refreshSlowCadence()
+{
+    // Spatial sort keeps neighbours close in memory; history follows the ids.
+    const auto order = spatialSortOrder(particles_, settings_.domain,
+                                        neighbours_->listRadius());
+    particles_.permute(order);
+    integrator_->permute(order);
+    permuteValues(externalForce_, order);
+    permuteValues(moment_, order);
+    permuteValues(wallHistory_, order);
+    permuteValues(drag_.liquidVelocity, order);
+    if (drag_.active()) permuteValues(drag_.coefficient, order);
+    neighbours_->build(particles_, settings_.domain);
+}
+
+void Simulation::step()
+{
+    const double dt = timeStep_;
+    integrator_->beginStep(particles_, drag_, dt);
+    for (auto& x : particles_.position) x = settings_.domain.wrap(x);
+    ++steps_;
+    if (steps_ % settings_.integration.slowInterval == 0)
+        refreshSlowCadence();
+    else if (neighbours_->needsRebuild(particles_))
+        neighbours_->build(particles_, settings_.domain);
+    computeForces();
+    integrator_->endStep(particles_, drag_, dt);
+    for (auto& x : particles_.position) x = settings_.domain.wrap(x);
+    time_ += dt;
+    checkStability();
+}
+
+void Simulation::advance(double duration)
+{
+    if (duration <= 0.0) return;
+    const long n = std::max(1L, static_cast<long>(std::ceil(duration / timeStep_ - 1e-9)));
+    for (long k = 0; k < n; ++k) step();
+}
+
+void Simulation::computeForces()
+{
+    particles_.clearForces();
+    addExternalForces();
+    maxOverlapRatio_ = 0.0;
+    if (anyPairForce(settings_.models)) addPairForces();
+    if (settings_.models.contact) addWallForces();
+}
+
+void Simulation::addExternalForces()
+{
+    const Index n = particles_.size();
+    for (Index i = 0; i < n; ++i) particles_.force[i] += externalForce_[i];
+}
+
+void Simulation::addPairForces()
+{
+    const auto& m = settings_.models;
+    const unsigned mask = (m.vanDerWaals ? 1u : 0u) | (m.doubleLayer ? 2u : 0u)
+                          | (m.dipole ? 4u : 0u) | (m.contact ? 8u : 0u);
+    const PairLaws laws{&vanDerWaals_, &doubleLayer_, &dipole_, &contact_, &moment_,
+                        settings_.field.direction, cutoffFactor_,
+                        settings_.contact.allowedOverlapFraction};
+    maxOverlapRatio_ = pairKernels[mask](particles_, settings_.domain, *neighbours_, laws, timeStep_);
+}
+
+void Simulation::addWallForces()
+{
+    const Domain& box = settings_.domain;
+    const Index n = particles_.size();
+    for (Index i = 0; i < n; ++i) {
+        const double a = 0.5 * particles_.diameter[i];
+        const Vec3& x = particles_.position[i];
+        const Vec3& v = particles_.velocity[i];
+        if (settings_.walls.filterMedium) {
+            const double overlap = a - (x.z() - box.lo.z());
+            if (overlap > 0.0)
+                particles_.force[i] += contact_.wallForce(Vec3::UnitZ(), overlap, v, particles_.mass[i],
+                                                          a, wallHistory_[i], timeStep_, true);
+            else
+                wallHistory_[i].setZero();
+        }
+        if (settings_.walls.liquidSurface) {
+            const double overlap = a - (box.hi.z() - x.z());
+            if (overlap > 0.0) {
+                Vec3 noHistory = Vec3::Zero(); // frictionless: no tangential spring
+                particles_.force[i] += surfaceContact_.wallForce(-Vec3::UnitZ(), overlap, v, particles_.mass[i],
+                                                          a, noHistory, timeStep_, false);
+            }
+        }
+    }
+}
+
+Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
+{
+    ForceBreakdown b{};
+    const auto& p = particles_;
+    const GravityBuoyancy gravity{{settings_.solidDensity, settings_.liquidDensity, settings_.gravity}};
+    const MagneticGradient gradient{
+        {settings_.solidDensity, settings_.field.gradient * settings_.field.direction}};
+    const double d = p.diameter[i];
+    b.gravity = settings_.models.gravity ? gravity.force(d) : Vec3::Zero();
+    b.magneticGradient = settings_.models.magneticGradient ? gradient.force(d, magnetisation_) : Vec3::Zero();
+    b.drag = drag_.active() ? Vec3(drag_.coefficient[i] * (drag_.liquidVelocity[i] - p.velocity[i]))
+                            : Vec3::Zero();
+    b.vanDerWaals = b.doubleLayer = b.dipole = b.contact = b.walls = Vec3::Zero();
+    const double ai = 0.5 * d;
+    for (Index j = 0; j < p.size(); ++j) {
+        if (j == i) continue;
+        const Vec3 rij = settings_.domain.minimumImage(p.position[i] - p.position[j]);
+        const double r = rij.norm();
+        const double aj = 0.5 * p.diameter[j];
+        if (r < cutoffFactor_ * (ai + aj)) {
+            if (settings_.models.vanDerWaals) b.vanDerWaals += vanDerWaals_.radialForce(r, ai, aj) / r * rij;
+            if (settings_.models.doubleLayer) b.doubleLayer += doubleLayer_.radialForce(r, ai, aj) / r * rij;
+            if (settings_.models.dipole)
+                b.dipole += dipole_.forceAligned(rij, moment_[i], moment_[j], settings_.field.direction);
+        }
+        if (settings_.models.contact && r < ai + aj) {
+            Vec3 history = Vec3::Zero(); // elastic and damping part; the spring is not replayed
+            const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+            b.contact += contact_.force(rij / r, ai + aj - r, p.velocity[i] - p.velocity[j], meff, ai, aj,
+                                        history, timeStep_);
+        }
+    }
+    return b;
+}
+
+void Simulation::checkStability() const
+{
+    // A stable trajectory moves no particle by more than half its diameter
+    // in one step and keeps overlaps near the allowed one.
+    const Index n = particles_.size();
+    double worstStride = 0.0;
+    Index worst = 0;
+    for (Index i = 0; i < n; ++i) {
+        const double stride = particles_.velocity[i].norm() * timeStep_ / particles_.diameter[i];
+        if (!(stride <= worstStride)) { worstStride = stride; worst = i; } // catches NaN
+    }
+    if (!std::isfinite(worstStride) || !particles_.position[worst].allFinite())
+        reportInstability(worst, "non-finite velocity or position");
+    if (worstStride > 0.5) {
+        std::ostringstream what;
+        what << "moved " << worstStride << " diameters in one step";
+        reportInstability(worst, what.str());
+    }
+    if (maxOverlapRatio_ < 20.0) return;
+    double worstOverlap = -1.0;
+    for (Index i = 0; i < n; ++i)
+        for (Index j = i + 1; j < n; ++j) {
+            const double overlap = 0.5 * (particles_.diameter[i] + particles_.diameter[j])
+                                   - settings_.domain.minimumImage(particles_.position[i] - particles_.position[j]).norm();
+            if (overlap > worstOverlap) { worstOverlap = overlap; worst = i; }
+        }
+    std::ostringstream what;
+    what << "contact overlap " << worstOverlap << " m, " << maxOverlapRatio_
+         << " times the allowed overlap";
+    reportInstability(worst, what.str());
+}
+
+void Simulation::reportInstability(Index i, const std::string& what) const
+{
+    const ForceBreakdown b = forceBreakdown(i);
+    const std::pair<const char*, Vec3> parts[] = {
+        {"gravity", b.gravity}, {"magneticGradient", b.magneticGradient}, {"drag", b.drag},
+        {"vanDerWaals", b.vanDerWaals}, {"doubleLayer", b.doubleLayer}, {"dipole", b.dipole},
+        {"contact", b.contact}};
+    const char* largest = "none";
+    double largestNorm = -1.0;
+    for (const auto& [name, f] : parts) {
+        const double norm = f.allFinite() ? f.norm() : std::numeric_limits<double>::infinity();
+        if (norm > largestNorm) { largestNorm = norm; largest = name; }
+    }
+    std::ostringstream msg;
+    msg << "magDEM: unstable at step " << steps_ << " (t = " << time_ << " s): particle id "
+        << particles_.id[i] << " at (" << particles_.position[i].transpose() << "): " << what
+        << "; largest force model on it: " << largest << " (" << largestNorm << " N)."
+        << " Reduce the time step (now " << timeStep_ << " s), raise contact forceScale, or use the"
+        << " exponentialVerlet integrator.";
+    throw InstabilityError(msg.str());
+}
+
+} // namespace magDEM

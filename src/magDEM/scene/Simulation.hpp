@@ -1,0 +1,105 @@
+// magDEM: a scene in motion. Owns the particles, the neighbour list with the
+// contact history, the integrator and the active force laws; advances the
+// trajectory step by step and stops with a diagnosis when it goes unstable.
+#pragma once
+
+#include "magDEM/core/Particles.hpp"
+#include "magDEM/forces/Contact.hpp"
+#include "magDEM/forces/Dipole.hpp"
+#include "magDEM/forces/DoubleLayer.hpp"
+#include "magDEM/forces/VanDerWaals.hpp"
+#include "magDEM/integrators/Integrator.hpp"
+#include "magDEM/magnetisation/MagnetisationFactory.hpp"
+#include "magDEM/neighbour/NeighbourList.hpp"
+#include "magDEM/scene/SceneSettings.hpp"
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace magDEM {
+
+// Thrown when the trajectory becomes unphysical; the message names the
+// particle, the force model, the step and a remedy.
+class InstabilityError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+class Simulation {
+public:
+    Simulation(const SceneSettings& settings, Particles particles);
+    ~Simulation();
+
+    // One step of timeStep().
+    void step();
+    // Advance by `duration` in equal steps no longer than timeStep().
+    void advance(double duration);
+
+    // Liquid velocity felt by particle i through the drag (default: at rest).
+    void setLiquidVelocity(const Vec3& uniform);
+    void setLiquidVelocity(const std::vector<Vec3>& perParticle);
+    // Drag coefficients beta_i [kg/s] (default: Stokes, 3 pi eta d_i).
+    void setDragCoefficients(const std::vector<double>& beta);
+    // Move the liquid surface wall to height z [m].
+    void setLiquidSurface(double z);
+    // Change the external field; magnetisation and moments follow.
+    void setField(const MagneticField& field);
+
+    const Particles& particles() const { return particles_; }
+    const SceneSettings& settings() const { return settings_; }
+    const Domain& domain() const { return settings_.domain; }
+    const NeighbourList& neighbourList() const { return *neighbours_; }
+    double time() const { return time_; }
+    long stepCount() const { return steps_; }
+    double timeStep() const { return timeStep_; }
+    double massMagnetisation() const { return magnetisation_; } // M(B) [A m^2/kg]
+    double pairCutoff() const { return cutoffDistance_; }        // [m], largest pair
+    const LinearDrag& drag() const { return drag_; }
+
+    // Total force model by model on particle i at the current state
+    // (diagnosis and audits; not used in the time loop).
+    struct ForceBreakdown {
+        Vec3 gravity, magneticGradient, drag, vanDerWaals, doubleLayer, dipole, contact, walls;
+    };
+    ForceBreakdown forceBreakdown(Index i) const;
+
+private:
+    void computeForces();
+    void addExternalForces();
+    void addPairForces();
+    void addWallForces();
+    void refreshSlowCadence();
+    void updateMagnetisation();
+    void checkStability() const;
+    [[noreturn]] void reportInstability(Index i, const std::string& what) const;
+    double mobilityTimeStep() const;
+
+    SceneSettings settings_;
+    Particles particles_;
+    std::unique_ptr<NeighbourList> neighbours_;
+    std::unique_ptr<Integrator> integrator_;
+    std::unique_ptr<MagnetisationLaw> magnetisationLaw_;
+
+    VanDerWaals vanDerWaals_;
+    DoubleLayer doubleLayer_;
+    Dipole dipole_;
+    Contact contact_;
+    Contact surfaceContact_; // the liquid surface: frictionless
+
+    LinearDrag drag_;
+    std::vector<Vec3> externalForce_;   // gravity + magnetic gradient, per particle
+    std::vector<double> moment_;        // dipole moment magnitude [A m^2]
+    std::vector<Vec3> wallHistory_;     // tangential spring at the filter medium
+
+    double magnetisation_ = 0.0;
+    double cutoffFactor_ = 0.0;   // pair cut-off / (a_i + a_j)
+    double cutoffDistance_ = 0.0;
+    double timeStep_ = 0.0;
+    double time_ = 0.0;
+    long steps_ = 0;
+    double maxOverlapRatio_ = 0.0; // largest overlap / allowed overlap of the last evaluation
+};
+
+} // namespace magDEM
