@@ -10,3 +10,7 @@ function(add_case_test name script)
 endfunction()
 
 add_case_test(case.magFiltFoamTimeLoop timeLoop.sh)
+add_case_test(case.suspensionAgglomerationShort suspensionAgglomeration.sh)
+add_case_test(case.magDEMInteractions interactions.sh)
+add_case_test(case.badInputErrors badInput.sh)
+add_case_test(case.instabilityDiagnosis instability.sh)

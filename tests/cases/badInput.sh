@@ -1,0 +1,30 @@
+# Bad input stops with an error that names the dictionary, the entry and
+# the expected value.
+shortCase none/suspensionAgglomeration 0.001
+props=constant/magDEMProperties
+cp $props props.orig
+
+setEntry $props forceModels "(gravity magnetForce)"
+expectFailure log.unknownModel magFiltFoam
+check "unknown model named" logHas log.unknownModel "Unknown forceModels 'magnetForce'"
+check "valid models listed" logHas log.unknownModel "Valid forceModels names: .*vanDerWaals"
+
+cp props.orig $props
+setEntry $props integration/integrator leapfrog
+expectFailure log.unknownIntegrator magFiltFoam
+check "valid integrators listed" logHas log.unknownIntegrator "Valid integrator names: .*ABM3.*exponentialVerlet"
+
+cp props.orig $props
+setEntry $props contactProps/muStatic -1
+expectFailure log.range magFiltFoam
+check "range error names entry and range" logHas log.range "Entry 'muStatic' of dictionary .*magDEMProperties.*contactProps.? is -1; expected a value in \[0, 10\]"
+
+cp props.orig $props
+setEntry $props flowModel turbulent
+expectFailure log.flowModel magFiltFoam
+check "unknown flow model lists valid ones" logHas log.flowModel "Unknown flowModel type turbulent"
+
+cp props.orig $props
+foamDictionary -entry particles/diameter -remove $props > /dev/null
+expectFailure log.missing magFiltFoam
+check "missing entry named" logHas log.missing "Missing entry 'diameter' in dictionary .*particles"

@@ -1,0 +1,13 @@
+# The free-suspension tutorial, shortened: the DEM moves the particles,
+# prints the force audit and writes a ParaView series of particle files.
+shortCase none/suspensionAgglomeration 0.002
+magFiltFoam > log.magFiltFoam 2>&1
+check "force audit printed" logHas log.magFiltFoam '^Force audit:'
+check "dipole row in the audit" logHas log.magFiltFoam 'dipole \(head to tail\) +yes'
+check "particles inserted" logHas log.magFiltFoam 'magDEM: [0-9]+ particles in box'
+check "DEM advanced 2000 steps" logHas log.magFiltFoam 'steps 2000,'
+check "VTK series written" test -f VTK/particles.vtp.series
+check "series lists the initial and final frames" grep -q '"time" : 0.002' VTK/particles.vtp.series
+check "particle file has the fields" grep -q 'Name="velocity"' VTK/particles_1.vtp
+# the particles moved: the two frames differ
+check "particles moved" bash -c '! cmp -s <(sed -n "/Name=\"position\"/,/DataArray>/p" VTK/particles_0.vtp) <(sed -n "/Name=\"position\"/,/DataArray>/p" VTK/particles_1.vtp)'
