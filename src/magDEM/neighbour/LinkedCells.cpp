@@ -108,18 +108,12 @@ void LinkedCells::build(const std::vector<Vec3>& positions, const Domain& domain
 
     cursor_.assign(cellStart_.begin(), cellStart_.end() - 1);
     slotOf_.resize(n);
-    binnedIndex_.resize(n);
-    binnedX_.resize(n);
-    binnedY_.resize(n);
-    binnedZ_.resize(n);
+    binned_.resize(n);
     for (Index i = 0; i < n; ++i) {
         const Index slot = cursor_[cellOf_[i]]++;
         const Vec3 w = domain.wrap(positions[i]);
         slotOf_[i] = slot;
-        binnedIndex_[slot] = i;
-        binnedX_[slot] = w.x();
-        binnedY_[slot] = w.y();
-        binnedZ_[slot] = w.z();
+        binned_[slot] = {w.x(), w.y(), w.z(), i};
     }
 }
 

@@ -84,6 +84,12 @@ private:
     }
 };
 
+// One slot of the binned arrays: a wrapped position (m) and its storage index.
+struct BinnedParticle {
+    double x, y, z;
+    Index index;
+};
+
 class LinkedCells {
 public:
     // Bin `positions` (any image; wrapped here) into cells of edge >= minCellSize.
@@ -101,11 +107,8 @@ public:
     Index cellOf(Index i) const { return cellOf_[i]; }
     Index slotOf(Index i) const { return slotOf_[i]; }
 
-    // Per slot: the storage index and the wrapped position.
-    const std::vector<Index>& binnedIndex() const { return binnedIndex_; }
-    const std::vector<double>& binnedX() const { return binnedX_; }
-    const std::vector<double>& binnedY() const { return binnedY_; }
-    const std::vector<double>& binnedZ() const { return binnedZ_; }
+    // Per slot: the wrapped position and the storage index.
+    const std::vector<BinnedParticle>& binned() const { return binned_; }
 
     // For a particle at `wrapped` (its binned position) in cell c, visit the
     // cells of the 27-cell stencil that can hold a particle image closer
@@ -164,8 +167,7 @@ private:
     std::vector<Index> cursor_;                       // scratch for the counting sort
     std::vector<Index> cellOf_;
     std::vector<Index> slotOf_;
-    std::vector<Index> binnedIndex_;
-    std::vector<double> binnedX_, binnedY_, binnedZ_;
+    std::vector<BinnedParticle> binned_;
 };
 
 template <class G>

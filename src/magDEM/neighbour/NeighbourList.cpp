@@ -14,7 +14,7 @@ namespace magDEM {
 // From this many particles in its own cell on, a particle's row is searched
 // cell by cell with a binary search for j > i (halves the distance tests);
 // below it, merged slot ranges with an index test cost less per cell.
-Index denseCellPopulation = 6;
+Index denseCellPopulation = 12;
 
 NeighbourList::NeighbourList(double cutoff, double skin, bool withHistory)
     : cutoff_(cutoff), skin_(skin), withHistory_(withHistory)
@@ -55,10 +55,7 @@ void NeighbourList::build(const Particles& particles, const Domain& domain)
 
     cells_.build(particles.position, domain, listRadius());
     const double r2 = listRadius() * listRadius();
-    const Index* const slotIndex = cells_.binnedIndex().data();
-    const double* const bx = cells_.binnedX().data();
-    const double* const by = cells_.binnedY().data();
-    const double* const bz = cells_.binnedZ().data();
+    const BinnedParticle* const binned = cells_.binned().data();
 
     offsets_.resize(n + 1);
     offsets_[0] = 0;
@@ -67,7 +64,7 @@ void NeighbourList::build(const Particles& particles, const Domain& domain)
 
     for (Index i = 0; i < n; ++i) {
         const Index si = cells_.slotOf(i);
-        const double xi = bx[si], yi = by[si], zi = bz[si];
+        const double xi = binned[si].x, yi = binned[si].y, zi = binned[si].z;
         const Vec3 xyz(xi, yi, zi);
         Index found = 0;
 
@@ -80,8 +77,9 @@ void NeighbourList::build(const Particles& particles, const Domain& domain)
             Index* const out = rowScratch_.data();
             const double ax = xi - sx, ay = yi - sy;
             for (Index s = begin; s < end; ++s) {
-                const double dx = bx[s] - ax, dy = by[s] - ay, dz = bz[s] - zi;
-                const Index j = slotIndex[s];
+                const BinnedParticle& b = binned[s];
+                const double dx = b.x - ax, dy = b.y - ay, dz = b.z - zi;
+                const Index j = b.index;
                 out[found] = j;
                 if constexpr (decltype(testIndex)::value)
                     found += (dx * dx + dy * dy + dz * dz < r2) & (j > i);
@@ -97,8 +95,9 @@ void NeighbourList::build(const Particles& particles, const Domain& domain)
             cells_.forEachCellNear(ci, xyz, listRadius(), [&](Index c, double sx, double sy) {
                 const Index end = cells_.cellEnd(c);
                 const Index begin = static_cast<Index>(
-                    std::upper_bound(slotIndex + cells_.cellBegin(c), slotIndex + end, i) -
-                    slotIndex);
+                    std::upper_bound(binned + cells_.cellBegin(c), binned + end, i,
+                                     [](Index v, const BinnedParticle& b) { return v < b.index; }) -
+                    binned);
                 scan(begin, end, sx, sy, std::false_type{});
             });
         } else {
