@@ -182,8 +182,8 @@ private:
         return c;
     }
 
-    Vec3 evaluate(const PairCoefficients& c, const Vec3& n, double overlap, const Vec3& vRel,
-                  Vec3& xi, double dt, bool coulomb) const
+    [[gnu::always_inline]] Vec3 evaluate(const PairCoefficients& c, const Vec3& n, double overlap,
+                                         const Vec3& vRel, Vec3& xi, double dt, bool coulomb) const
     {
         const double sqrtL = std::sqrt(overlap);
         const double quartL = std::sqrt(sqrtL);

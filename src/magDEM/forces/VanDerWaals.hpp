@@ -38,7 +38,6 @@
 namespace magDEM {
 
 struct VanDerWaals {
-public:
     static constexpr const char* name = "vanDerWaals";
 
     struct Params {
@@ -65,9 +64,9 @@ public:
         const double t = std::abs(ai - aj);
         const double P = (rc - s) * (rc + s);
         const double Q = (rc - t) * (rc + t);
-        const double aa = 2.0 * ai * aj;
+        const double twoAiAj = 2.0 * ai * aj;
         // ln(P/Q) = ln(1 + (P - Q)/Q), P - Q = -4 a_i a_j: no rounding of P/Q ~ 1.
-        const double u = -(p_.hamaker / 6.0) * (aa / P + aa / Q + std::log1p(-2.0 * aa / Q));
+        const double u = -(p_.hamaker / 6.0) * (twoAiAj / P + twoAiAj / Q + std::log1p(-2.0 * twoAiAj / Q));
         return u + forceAt(rc, ai, aj) * (rc - r);
     }
 

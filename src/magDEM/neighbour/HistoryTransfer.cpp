@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <numeric>
+#include <stdexcept>
 #include <unordered_map>
 
 namespace magDEM {
@@ -63,6 +64,9 @@ void HistoryTransfer::collect(const std::vector<Index>& offsets,
                               const std::vector<ParticleId>& oldIds,
                               const std::vector<ParticleId>& newIds)
 {
+    if (history.size() != neighbours.size() || offsets.size() != oldIds.size() + 1)
+        throw std::logic_error("magDEM::HistoryTransfer: the history array must stay aligned "
+                               "with the neighbour list (one entry per pair; do not resize it)");
     clear();
     mapOldToNew(oldIds, newIds);
 

@@ -6,27 +6,32 @@
 //   (c = (iz * ny + iy) * nx + ix, x fastest). Positions are wrapped into the
 //   primary box along the periodic axes and binned by a counting sort, so the
 //   particles of cell c sit in the slots [cellBegin(c), cellEnd(c)) of the
-//   binned arrays, in ascending storage index. The binned positions are kept
-//   as separate x, y, z arrays so a scan over a cell streams contiguous memory.
+//   binned array, in ascending storage index; each slot holds the wrapped
+//   position and the storage index, so a scan over a cell streams one
+//   contiguous block of memory.
 //
 //   Bounded axes (always z, and x or y when the Domain says they are not
 //   periodic) clamp positions that sit outside [lo, hi] into the end cells;
 //   clamping is 1-Lipschitz, so two particles closer than one cell edge still
 //   land in the same or adjacent cells.
 //
-//   forEachCellNear(c, x, r, f) visits the 3 x 3 x 3 block of lattice
-//   offsets around c (per-axis tables built with the grid) and hands f each
-//   cell with the periodic shift (sx, sy) to add to its binned positions to
-//   get the image next to c; cells whose box is at least r away from x are
-//   skipped (about a quarter of the stencil when the edge is r). The variant
-//   forEachRangeNear hands out slot ranges instead: cells consecutive along x
-//   with the same shift are contiguous in the slots, so they form one range
-//   (at most 9 per stencil, cheaper when cells hold few particles). With 1 or 2 cells along a periodic axis the same
-//   cell is visited more than once, each time with a different shift, i.e. a
-//   different image; because the cell edge is >= the search radius r, the
-//   image of j within r of i lies in one of the 27 lattice neighbours of i's
-//   cell, and when the box length is >= 2 r at most one image of j lies within
-//   r, so a radius search over the stencil finds every pair exactly once.
+//   forEachCellNear(x, r, f) visits the 3 x 3 x 3 block of lattice offsets
+//   around the cell c of point x (per-axis tables built with the grid) and
+//   hands f each cell with the periodic shift (sx, sy) to add to its binned
+//   positions to get the image next to c; cells whose box is at least r away
+//   from x are skipped (about a quarter of the stencil when the edge is r).
+//   The variant forEachRangeNear hands out slot ranges instead: cells
+//   consecutive along x with the same shift are contiguous in the slots, so
+//   they form one range (at most 9 per stencil, cheaper when cells hold few
+//   particles).
+//
+//   Correctness with few cells: with 1 or 2 cells along a periodic axis the
+//   same cell is visited more than once, each time with a different shift,
+//   i.e. a different image. Because the cell edge is >= the search radius r,
+//   the image of j within r of i lies in one of the 27 lattice neighbours of
+//   i's cell, and when the box length is >= 2 r at most one image of j lies
+//   within r, so a radius search over the stencil finds every pair exactly
+//   once (never twice, never missed).
 //
 //   The total number of cells is capped (by halving the largest count, which
 //   only enlarges cells) so a dilute or very tall box cannot exhaust memory.
@@ -84,7 +89,7 @@ private:
     }
 };
 
-// One slot of the binned arrays: a wrapped position (m) and its storage index.
+// One slot of the binned array: a wrapped position (m) and its storage index.
 struct BinnedParticle {
     double x, y, z;
     Index index;
@@ -99,31 +104,31 @@ public:
     Index cellCount() const { return grid_.size(); }
     Index particleCount() const { return static_cast<Index>(cellOf_.size()); }
 
-    // Slots of cell c in the binned arrays.
+    // Slots of cell c in the binned array.
     Index cellBegin(Index c) const { return cellStart_[c]; }
     Index cellEnd(Index c) const { return cellStart_[c + 1]; }
 
-    // Per storage index: its cell and its slot in the binned arrays.
+    // Per storage index: its cell and its slot in the binned array.
     Index cellOf(Index i) const { return cellOf_[i]; }
     Index slotOf(Index i) const { return slotOf_[i]; }
 
     // Per slot: the wrapped position and the storage index.
     const std::vector<BinnedParticle>& binned() const { return binned_; }
 
-    // For a particle at `wrapped` (its binned position) in cell c, visit the
-    // cells of the 27-cell stencil that can hold a particle image closer
-    // than `radius` to it (cells whose box lies at least `radius` away are
-    // skipped), each lattice offset at most once. Adding the shift to a
-    // binned position of a visited cell gives that particle's image next to
-    // cell c.
+    // For a point `wrapped` inside the box along the periodic axes (e.g. a
+    // binned position) in cell c, visit the cells of the 27-cell stencil of c
+    // that can hold a particle image closer than `radius` (<= the cell edge)
+    // to it, each lattice offset at most once; cells whose box lies at least
+    // `radius` away are skipped. Adding the shift to a binned position of a
+    // visited cell gives that particle's image next to cell c.
     // f(Index neighbourCell, double shiftX, double shiftY), cell by cell:
     template <class F>
-    void forEachCellNear(Index c, const Vec3& wrapped, double radius, F&& f) const;
+    void forEachCellNear(const Vec3& wrapped, double radius, F&& f) const;
     // f(Index beginSlot, Index endSlot, double shiftX, double shiftY), with
     // cells adjacent along x under the same shift merged into one slot range
     // (at most 9 ranges instead of 27 cells, cheaper when cells are sparse):
     template <class F>
-    void forEachRangeNear(Index c, const Vec3& wrapped, double radius, F&& f) const;
+    void forEachRangeNear(const Vec3& wrapped, double radius, F&& f) const;
 
 private:
     // A run of `count` consecutive cells from `first` along one axis, at
@@ -158,7 +163,7 @@ private:
     // a (z, y) stencil row within reach; a cell at x offset o is within reach
     // if gapX2[o + 1] < budget2.
     template <class G>
-    void forEachStencilRun(Index c, const Vec3& wrapped, double radius, G&& g) const;
+    void forEachStencilRun(const Vec3& wrapped, double radius, G&& g) const;
 
     CellGrid grid_;
     Vec3 edge_ = Vec3::Ones();
@@ -171,11 +176,11 @@ private:
 };
 
 template <class G>
-void LinkedCells::forEachStencilRun(Index c, const Vec3& wrapped, double radius, G&& g) const
+void LinkedCells::forEachStencilRun(const Vec3& wrapped, double radius, G&& g) const
 {
     const Index nx = grid_.count[0];
     const Index ny = grid_.count[1];
-    const Index ix = c % nx, iy = (c / nx) % ny, iz = c / (nx * ny);
+    const auto [ix, iy, iz] = grid_.coordinates(wrapped);
     const std::array<double, 3> gx = squaredGaps(wrapped.x(), 0, ix);
     const std::array<double, 3> gy = squaredGaps(wrapped.y(), 1, iy);
     const std::array<double, 3> gz = squaredGaps(wrapped.z(), 2, iz);
@@ -198,9 +203,9 @@ void LinkedCells::forEachStencilRun(Index c, const Vec3& wrapped, double radius,
 }
 
 template <class F>
-void LinkedCells::forEachCellNear(Index c, const Vec3& wrapped, double radius, F&& f) const
+void LinkedCells::forEachCellNear(const Vec3& wrapped, double radius, F&& f) const
 {
-    forEachStencilRun(c, wrapped, radius,
+    forEachStencilRun(wrapped, radius,
                       [&](Index row, const AxisRun& x, double shiftY,
                           const std::array<double, 3>& gapX2, double budget2) {
                           for (Index k = 0; k < x.count; ++k)
@@ -210,9 +215,9 @@ void LinkedCells::forEachCellNear(Index c, const Vec3& wrapped, double radius, F
 }
 
 template <class F>
-void LinkedCells::forEachRangeNear(Index c, const Vec3& wrapped, double radius, F&& f) const
+void LinkedCells::forEachRangeNear(const Vec3& wrapped, double radius, F&& f) const
 {
-    forEachStencilRun(c, wrapped, radius,
+    forEachStencilRun(wrapped, radius,
                       [&](Index row, const AxisRun& x, double shiftY,
                           const std::array<double, 3>& gapX2, double budget2) {
                           // The nearest cell of the run decides.

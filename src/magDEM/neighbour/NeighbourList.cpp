@@ -11,18 +11,20 @@
 
 namespace magDEM {
 
+namespace {
 // From this many particles in its own cell on, a particle's row is searched
 // cell by cell with a binary search for j > i (halves the distance tests);
 // below it, merged slot ranges with an index test cost less per cell.
-Index denseCellPopulation = 12;
+constexpr Index denseCellPopulation = 12;
+} // namespace
 
 NeighbourList::NeighbourList(double cutoff, double skin, bool withHistory)
     : cutoff_(cutoff), skin_(skin), withHistory_(withHistory)
 {
     if (!(cutoff > 0.0) || !std::isfinite(cutoff) || !(skin >= 0.0) || !std::isfinite(skin)) {
         std::ostringstream msg;
-        msg << "magDEM::NeighbourList: need cutoff > 0 and skin >= 0 (finite, metres), got cutoff = "
-            << cutoff << " m, skin = " << skin << " m";
+        msg << "magDEM::NeighbourList: need cutoff > 0 and skin >= 0 (finite, metres), got "
+            << "cutoff = " << cutoff << " m, skin = " << skin << " m";
         throw std::invalid_argument(msg.str());
     }
 }
@@ -54,61 +56,15 @@ void NeighbourList::build(const Particles& particles, const Domain& domain)
         transfer_.clear();
 
     cells_.build(particles.position, domain, listRadius());
-    const double r2 = listRadius() * listRadius();
-    const BinnedParticle* const binned = cells_.binned().data();
-
     offsets_.resize(n + 1);
     offsets_[0] = 0;
     neighbours_.clear();
     history_.clear();
 
+    constexpr auto maxPairs = static_cast<std::size_t>(std::numeric_limits<Index>::max());
     for (Index i = 0; i < n; ++i) {
-        const Index si = cells_.slotOf(i);
-        const double xi = binned[si].x, yi = binned[si].y, zi = binned[si].z;
-        const Vec3 xyz(xi, yi, zi);
-        Index found = 0;
-
-        // Append to the row every slot s in [begin, end) within the list
-        // radius of i (through the image shift) whose index passes j > i;
-        // branchless: write always, advance only on a hit.
-        auto scan = [&](Index begin, Index end, double sx, double sy, auto testIndex) {
-            if (rowScratch_.size() < static_cast<std::size_t>(found + end - begin))
-                rowScratch_.resize(2 * static_cast<std::size_t>(found + end - begin));
-            Index* const out = rowScratch_.data();
-            const double ax = xi - sx, ay = yi - sy;
-            for (Index s = begin; s < end; ++s) {
-                const BinnedParticle& b = binned[s];
-                const double dx = b.x - ax, dy = b.y - ay, dz = b.z - zi;
-                const Index j = b.index;
-                out[found] = j;
-                if constexpr (decltype(testIndex)::value)
-                    found += (dx * dx + dy * dy + dz * dz < r2) & (j > i);
-                else
-                    found += (dx * dx + dy * dy + dz * dz < r2);
-            }
-        };
-
-        const Index ci = cells_.cellOf(i);
-        if (cells_.cellEnd(ci) - cells_.cellBegin(ci) >= denseCellPopulation) {
-            // Crowded cells: a binary search in each (ascending) cell skips
-            // the j <= i half of the candidates.
-            cells_.forEachCellNear(ci, xyz, listRadius(), [&](Index c, double sx, double sy) {
-                const Index end = cells_.cellEnd(c);
-                const Index begin = static_cast<Index>(
-                    std::upper_bound(binned + cells_.cellBegin(c), binned + end, i,
-                                     [](Index v, const BinnedParticle& b) { return v < b.index; }) -
-                    binned);
-                scan(begin, end, sx, sy, std::false_type{});
-            });
-        } else {
-            // Sparse cells: fewer, longer scans over merged x runs of cells.
-            cells_.forEachRangeNear(ci, xyz, listRadius(),
-                                    [&](Index begin, Index end, double sx, double sy) {
-                                        scan(begin, end, sx, sy, std::true_type{});
-                                    });
-        }
-
-        if (neighbours_.size() + found > static_cast<std::size_t>(std::numeric_limits<Index>::max()))
+        const Index found = searchRow(i);
+        if (neighbours_.size() + found > maxPairs)
             throw std::length_error("magDEM::NeighbourList: more pairs than Index can count");
         neighbours_.insert(neighbours_.end(), rowScratch_.begin(), rowScratch_.begin() + found);
         offsets_[i + 1] = static_cast<Index>(neighbours_.size());
@@ -127,6 +83,55 @@ void NeighbourList::build(const Particles& particles, const Domain& domain)
     ++rebuilds_;
 }
 
+Index NeighbourList::searchRow(Index i)
+{
+    const BinnedParticle* const binned = cells_.binned().data();
+    const BinnedParticle& self = binned[cells_.slotOf(i)];
+    const Vec3 xi(self.x, self.y, self.z);
+    const double r2 = listRadius() * listRadius();
+    Index found = 0;
+
+    // Append every slot in [begin, end) within the list radius of i (through
+    // the image shift) and, if testIndex, with j > i. Branchless: always
+    // write, advance only on a hit.
+    auto scan = [&](Index begin, Index end, double sx, double sy, auto testIndex) {
+        const auto needed = static_cast<std::size_t>(found + end - begin);
+        if (rowScratch_.size() < needed) rowScratch_.resize(2 * needed);
+        Index* const out = rowScratch_.data();
+        const double ax = xi.x() - sx, ay = xi.y() - sy, az = xi.z();
+        for (Index s = begin; s < end; ++s) {
+            const BinnedParticle& b = binned[s];
+            const double dx = b.x - ax, dy = b.y - ay, dz = b.z - az;
+            const bool within = dx * dx + dy * dy + dz * dz < r2;
+            out[found] = b.index;
+            if constexpr (decltype(testIndex)::value)
+                found += within & (b.index > i);
+            else
+                found += within;
+        }
+    };
+
+    const Index ci = cells_.cellOf(i);
+    if (cells_.cellEnd(ci) - cells_.cellBegin(ci) >= denseCellPopulation) {
+        // Crowded cells: each cell is ascending in storage index, so a
+        // binary search skips its j <= i half.
+        const auto indexBelow = [](Index v, const BinnedParticle& b) { return v < b.index; };
+        cells_.forEachCellNear(xi, listRadius(), [&](Index c, double sx, double sy) {
+            const Index end = cells_.cellEnd(c);
+            const BinnedParticle* first =
+                std::upper_bound(binned + cells_.cellBegin(c), binned + end, i, indexBelow);
+            scan(static_cast<Index>(first - binned), end, sx, sy, std::false_type{});
+        });
+    } else {
+        // Sparse cells: fewer, longer scans over merged x runs of cells.
+        cells_.forEachRangeNear(xi, listRadius(),
+                                [&](Index begin, Index end, double sx, double sy) {
+                                    scan(begin, end, sx, sy, std::true_type{});
+                                });
+    }
+    return found;
+}
+
 bool NeighbourList::needsRebuild(const Particles& particles) const
 {
     if (!built_ || particles.position.size() != refPositions_.size()) return true;
@@ -134,7 +139,7 @@ bool NeighbourList::needsRebuild(const Particles& particles) const
     const double limit2 = 0.25 * skin_ * skin_;
     const Index n = particles.size();
     for (Index i = 0; i < n; ++i) {
-        const Vec3 d = domain_.minimumImage(particles.position[i] - refPositions_[i]);
+        const Vec3 d = particles.position[i] - refPositions_[i];
         if (d.squaredNorm() > limit2) return true;
     }
     return false;

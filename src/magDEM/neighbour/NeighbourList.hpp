@@ -12,11 +12,15 @@
 //
 // Algorithm
 //   build(): linked cells of edge >= listRadius = cutoff + skin
-//     (LinkedCells.hpp). Row i scans the 27-cell stencil of i's cell; a
-//     binary search skips the slots j <= i of each (ascending) cell, so every
-//     pair is tested once, then a branchless compaction keeps the j with
-//     |x_i - x_j|^2 < listRadius^2. When the particles are spatially sorted
-//     (SpatialSort.hpp) the rows and the cells are local in memory.
+//     (LinkedCells.hpp). Row i scans the cells of the 27-cell stencil of
+//     i's cell that reach within listRadius of x_i and keeps, by a
+//     branchless compaction, the j > i with |x_i - x_j|^2 < listRadius^2.
+//     Where i's cell is crowded (dense bed) each cell is scanned on its own
+//     after a binary search that skips its j <= i half (cells are ascending
+//     in storage index), so a pair is tested about once; where cells are
+//     sparse, runs of cells along x are scanned as one slot range and j > i
+//     is tested per candidate, which costs less per cell. Rows come out in
+//     storage order; a spatial sort (SpatialSort.hpp) keeps them local.
 //   needsRebuild(): true once any particle moved more than skin / 2 since the
 //     last build (displacements by minimum image, so wrapping a particle
 //     across a periodic face is no motion), or the particle count or storage
@@ -65,11 +69,13 @@ public:
     double listRadius() const { return cutoff_ + skin_; }
     bool withHistory() const { return withHistory_; }
 
-    const std::vector<Index>& offsets() const { return offsets_; }
-    const std::vector<Index>& neighbours() const { return neighbours_; }
+    const std::vector<Index>& offsets() const { return offsets_; }    // size N + 1
+    const std::vector<Index>& neighbours() const { return neighbours_; } // size pairCount()
+    // Tangential displacement (m) per entry, aligned with neighbours(); the
+    // caller updates the values in place but must not resize the array.
     std::vector<Vec3>& history() { return history_; }
     const std::vector<Vec3>& history() const { return history_; }
-    void resetHistory(Index k) { history_[k].setZero(); }
+    void resetHistory(Index k) { history_[k].setZero(); } // contact opened
 
     Index particleCount() const { return static_cast<Index>(refIds_.size()); }
     Index pairCount() const { return static_cast<Index>(neighbours_.size()); }
@@ -78,6 +84,8 @@ public:
 
 private:
     void checkDomain(const Domain& domain) const;
+    // Neighbours j > i of particle i into rowScratch_; returns their count.
+    Index searchRow(Index i);
 
     double cutoff_;
     double skin_;

@@ -3,6 +3,12 @@
 // The active set is resolved once per scene (Simulation picks the
 // instantiation); inside the loop there is no virtual call and no test of a
 // switched-off law, so the compiler inlines only the arithmetic a scene needs.
+//
+// Per-pair constants: in a scene of one diameter and one mass (monodisperse)
+// the contact coefficients, the contact distance and the allowed overlap are
+// the same for every pair, so Simulation computes them once
+// (PairLaws::uniform) and the loop reads neither diameters nor masses of j.
+// Otherwise they are computed per contact.
 #pragma once
 
 #include "magDEM/core/Domain.hpp"
@@ -15,9 +21,19 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 namespace magDEM {
+
+// The contact constants of a monodisperse scene (every pair alike).
+struct UniformPair {
+    Contact::PairCoefficients contact; // for a_i = a_j, m_i = m_j
+    double radius;                     // a [m]
+    double inverseAllowedOverlap;      // 1 / (allowedOverlapFraction d) [1/m]
+    Contact::PairCoefficients wall;    // a particle and the filter medium (Simulation)
+    Contact::PairCoefficients surface; // a particle and the liquid surface (Simulation)
+};
 
 struct PairLaws {
     const VanDerWaals* vanDerWaals;
@@ -28,62 +44,125 @@ struct PairLaws {
     Vec3 momentDirection;
     double cutoffFactor;               // pair cut-off = cutoffFactor (a_i + a_j)
     double allowedOverlapFraction;     // for the overlap diagnosis
+    const UniformPair* uniform;        // monodisperse scene, else nullptr
 };
+
+// Periodic minimum image along one axis of d = x_i - x_j for positions in
+// the primary box (|d| < L; Simulation wraps them at construction and after
+// every move): d - L if d > L/2, d + L if d < -L/2, branch-free. For such d
+// it equals d - L nearbyint(d/L) except at |d| = L/2 exactly, far outside
+// any cut-off (the box is at least two list radii long).
+inline double periodicImage(double d, double length, double halfLength)
+{
+    return d - (d > halfLength ? length : 0.0) + (d < -halfLength ? length : 0.0);
+}
 
 // Adds every active pair force to p.force (Newton's third law applied).
 // Returns the largest overlap / allowed overlap seen.
+//
+// Each row i is done in two passes: the first, without data-dependent
+// branches, computes the separations, keeps the pairs within reach (the
+// cut-off, or contact when contact is the only pair law) and releases the
+// tangential spring of every open contact; the second evaluates the laws on
+// the kept pairs only. A dense bed has about as many open as closed pairs in
+// its list, so a single pass would mispredict the contact test half the time.
 template <bool VdW, bool DL, bool Dip, bool Cont>
 double accumulatePairForces(Particles& p, const Domain& domain, NeighbourList& list,
                             const PairLaws& laws, double dt)
 {
+    constexpr bool longRange = VdW || DL || Dip;
     double maxOverlapRatio = 0.0;
     const Index n = p.size();
-    const auto& offsets = list.offsets();
-    const auto& neighbours = list.neighbours();
-    auto& history = list.history();
+    const Index* const offsets = list.offsets().data();
+    const Index* const neighbours = list.neighbours().data();
+    Vec3* const history = list.history().data();
+    const Vec3* const x = p.position.data();
+    const Vec3* const v = p.velocity.data();
+    Vec3* const force = p.force.data();
+    const Vec3 L = domain.length();
+    const double Lx = L.x(), Ly = L.y();
+    const double inf = std::numeric_limits<double>::infinity(); // bounded axis: no image
+    const double halfLx = domain.periodicX ? 0.5 * Lx : inf;
+    const double halfLy = domain.periodicY ? 0.5 * Ly : inf;
+    const UniformPair* const uniform = laws.uniform;
+    const auto radius = [&](Index i) { return uniform ? uniform->radius : 0.5 * p.diameter[i]; };
+
+    struct Near {
+        Vec3 rij; // x_i - x_j, minimum image
+        double r2;
+        Index k;  // list entry
+    };
+    std::vector<Near> near;
+
     for (Index i = 0; i < n; ++i) {
-        const Vec3 xi = p.position[i];
-        const double ai = 0.5 * p.diameter[i];
-        Vec3 fi = Vec3::Zero();
-        for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+        const Vec3 xi = x[i];
+        const double ai = radius(i);
+        const Index begin = offsets[i], end = offsets[i + 1];
+        if (near.size() < static_cast<std::size_t>(end - begin)) near.resize(end - begin);
+
+        Index kept = 0;
+        for (Index k = begin; k < end; ++k) {
             const Index j = neighbours[k];
-            const Vec3 rij = domain.minimumImage(xi - p.position[j]);
+            const Vec3 d = xi - x[j];
+            const Vec3 rij(periodicImage(d.x(), Lx, halfLx), periodicImage(d.y(), Ly, halfLy), d.z());
             const double r2 = rij.squaredNorm();
-            const double aj = 0.5 * p.diameter[j];
+            const double contactDistance = ai + radius(j);
+            const double reach = longRange ? laws.cutoffFactor * contactDistance : contactDistance;
+            near[kept] = {rij, r2, k};
+            kept += r2 < reach * reach;
+            if constexpr (Cont) {
+                // Contact open: the tangential spring is released (written
+                // only if set, so open pairs leave their cache lines clean).
+                Vec3& h = history[k];
+                if ((r2 >= contactDistance * contactDistance)
+                    & ((h.x() != 0.0) | (h.y() != 0.0) | (h.z() != 0.0)))
+                    h.setZero();
+            }
+        }
+
+        Vec3 fi = Vec3::Zero();
+        for (Index c = 0; c < kept; ++c) {
+            const Vec3& rij = near[c].rij;
+            const double r2 = near[c].r2;
+            const Index k = near[c].k;
+            const Index j = neighbours[k];
+            const double aj = radius(j);
             const double contactDistance = ai + aj;
             Vec3 f = Vec3::Zero();
-            if constexpr (VdW || DL || Dip) {
-                const double rc = laws.cutoffFactor * contactDistance;
-                if (r2 < rc * rc) {
-                    const double r = std::sqrt(r2);
-                    double radial = 0.0;
-                    if constexpr (VdW) radial += laws.vanDerWaals->radialForce(r, ai, aj);
-                    if constexpr (DL) radial += laws.doubleLayer->radialForce(r, ai, aj);
-                    f += (radial / r) * rij;
-                    if constexpr (Dip)
-                        f += laws.dipole->forceAligned(rij, (*laws.moment)[i], (*laws.moment)[j],
-                                                       laws.momentDirection);
-                }
+            if constexpr (longRange) {
+                const double r = std::sqrt(r2);
+                double radial = 0.0;
+                if constexpr (VdW) radial += laws.vanDerWaals->radialForce(r, ai, aj);
+                if constexpr (DL) radial += laws.doubleLayer->radialForce(r, ai, aj);
+                f += (radial / r) * rij;
+                if constexpr (Dip)
+                    f += laws.dipole->forceAligned(rij, (*laws.moment)[i], (*laws.moment)[j],
+                                                   laws.momentDirection);
             }
             if constexpr (Cont) {
-                if (r2 < contactDistance * contactDistance) {
+                if (!longRange || r2 < contactDistance * contactDistance) {
                     const double r = std::sqrt(r2);
                     const double overlap = contactDistance - r;
-                    const Vec3 normal = rij / r;
-                    const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-                    f += laws.contact->force(normal, overlap, p.velocity[i] - p.velocity[j], meff,
-                                             ai, aj, history[k], dt);
-                    const double dij = 4.0 * ai * aj / contactDistance; // harmonic mean diameter
-                    maxOverlapRatio = std::max(maxOverlapRatio,
-                                               overlap / (laws.allowedOverlapFraction * dij));
-                } else {
-                    history[k].setZero(); // contact open: the tangential spring is released
+                    const Vec3 normal = rij * (1.0 / r);
+                    double overlapRatio;
+                    if (uniform) {
+                        f += laws.contact->force(uniform->contact, normal, overlap, v[i] - v[j],
+                                                 history[k], dt);
+                        overlapRatio = overlap * uniform->inverseAllowedOverlap;
+                    } else {
+                        const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
+                        f += laws.contact->force(laws.contact->coefficients(ai, aj, meff), normal,
+                                                 overlap, v[i] - v[j], history[k], dt);
+                        const double dij = 4.0 * ai * aj / contactDistance; // harmonic mean diameter
+                        overlapRatio = overlap / (laws.allowedOverlapFraction * dij);
+                    }
+                    maxOverlapRatio = std::max(maxOverlapRatio, overlapRatio);
                 }
             }
             fi += f;
-            p.force[j] -= f;
+            force[j] -= f;
         }
-        p.force[i] += fi;
+        force[i] += fi;
     }
     return maxOverlapRatio;
 }

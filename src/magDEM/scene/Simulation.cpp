@@ -69,6 +69,24 @@ Contact::Params frictionlessContact(Contact::Params params)
     params.muStatic = params.muDynamic = 0.0;
     return params;
 }
+
+// The contact constants shared by every pair when all particles have one
+// diameter and one mass (computed as the pair loop would); else nullptr.
+std::unique_ptr<UniformPair> uniformPairOf(const Particles& p, const Contact& contact,
+                                           const Contact& surface, double allowedOverlapFraction)
+{
+    const double d = p.diameter.front(), m = p.mass.front();
+    for (Index i = 1; i < p.size(); ++i)
+        if (p.diameter[i] != d || p.mass[i] != m) return nullptr;
+    const double a = 0.5 * d;
+    auto u = std::make_unique<UniformPair>();
+    u->contact = contact.coefficients(a, a, m * m / (m + m));
+    u->radius = a;
+    u->inverseAllowedOverlap = 1.0 / (allowedOverlapFraction * (4.0 * a * a / (a + a)));
+    u->wall = contact.wallCoefficients(a, m);
+    u->surface = surface.wallCoefficients(a, m);
+    return u;
+}
 } // namespace
 
 Simulation::Simulation(const SceneSettings& settings, Particles particles)
@@ -79,7 +97,9 @@ Simulation::Simulation(const SceneSettings& settings, Particles particles)
       vanDerWaals_(settings_.vanDerWaals),
       doubleLayer_(settings_.doubleLayer),
       contact_(settings_.contact),
-      surfaceContact_(frictionlessContact(settings_.contact))
+      surfaceContact_(frictionlessContact(settings_.contact)),
+      uniformPair_(uniformPairOf(particles_, contact_, surfaceContact_,
+                                 settings_.contact.allowedOverlapFraction))
 {
     const double dMax = largestDiameter(particles_);
     const auto& models = settings_.models;
@@ -99,6 +119,7 @@ Simulation::Simulation(const SceneSettings& settings, Particles particles)
     updateMagnetisation();
     timeStep_ = settings_.integration.timeStep > 0.0 ? settings_.integration.timeStep
                                                      : mobilityTimeStep();
+    wrapPositions(); // the pair loop expects positions in the primary box
     refreshSlowCadence();
     computeForces();
 }
@@ -180,7 +201,7 @@ void Simulation::step()
 {
     const double dt = timeStep_;
     integrator_->beginStep(particles_, drag_, dt);
-    for (auto& x : particles_.position) x = settings_.domain.wrap(x);
+    wrapPositions();
     ++steps_;
     if (steps_ % settings_.integration.slowInterval == 0)
         refreshSlowCadence();
@@ -188,9 +209,20 @@ void Simulation::step()
         neighbours_->build(particles_, settings_.domain);
     computeForces();
     integrator_->endStep(particles_, drag_, dt);
-    for (auto& x : particles_.position) x = settings_.domain.wrap(x);
+    wrapPositions();
     time_ += dt;
     checkStability();
+}
+
+void Simulation::wrapPositions()
+{
+    // Only a particle that left the primary box along a periodic axis moves.
+    const Domain& box = settings_.domain;
+    for (auto& x : particles_.position) {
+        const bool outside = (box.periodicX && (x.x() < box.lo.x() || x.x() >= box.hi.x()))
+                             || (box.periodicY && (x.y() < box.lo.y() || x.y() >= box.hi.y()));
+        if (outside) x = box.wrap(x);
+    }
 }
 
 void Simulation::advance(double duration)
@@ -202,17 +234,11 @@ void Simulation::advance(double duration)
 
 void Simulation::computeForces()
 {
-    particles_.clearForces();
-    addExternalForces();
+    // The sum starts from the one-body forces (gravity-buoyancy, magnetic gradient).
+    std::copy(externalForce_.begin(), externalForce_.end(), particles_.force.begin());
     maxOverlapRatio_ = 0.0;
     if (anyPairForce(settings_.models)) addPairForces();
     if (settings_.models.contact) addWallForces();
-}
-
-void Simulation::addExternalForces()
-{
-    const Index n = particles_.size();
-    for (Index i = 0; i < n; ++i) particles_.force[i] += externalForce_[i];
 }
 
 void Simulation::addPairForces()
@@ -222,7 +248,7 @@ void Simulation::addPairForces()
                           | (m.dipole ? 4u : 0u) | (m.contact ? 8u : 0u);
     const PairLaws laws{&vanDerWaals_, &doubleLayer_, &dipole_, &contact_, &moment_,
                         settings_.field.direction, cutoffFactor_,
-                        settings_.contact.allowedOverlapFraction};
+                        settings_.contact.allowedOverlapFraction, uniformPair_.get()};
     maxOverlapRatio_ = pairKernels[mask](particles_, settings_.domain, *neighbours_, laws, timeStep_);
 }
 
@@ -230,24 +256,29 @@ void Simulation::addWallForces()
 {
     const Domain& box = settings_.domain;
     const Index n = particles_.size();
+    const UniformPair* uniform = uniformPair_.get();
     for (Index i = 0; i < n; ++i) {
         const double a = 0.5 * particles_.diameter[i];
         const Vec3& x = particles_.position[i];
         const Vec3& v = particles_.velocity[i];
         if (settings_.walls.filterMedium) {
             const double overlap = a - (x.z() - box.lo.z());
-            if (overlap > 0.0)
-                particles_.force[i] += contact_.wallForce(Vec3::UnitZ(), overlap, v, particles_.mass[i],
-                                                          a, wallHistory_[i], timeStep_, true);
-            else
+            if (overlap > 0.0) {
+                const auto c = uniform ? uniform->wall : contact_.wallCoefficients(a, particles_.mass[i]);
+                particles_.force[i] += contact_.wallForce(c, Vec3::UnitZ(), overlap, v,
+                                                          wallHistory_[i], timeStep_, true);
+            } else {
                 wallHistory_[i].setZero();
+            }
         }
         if (settings_.walls.liquidSurface) {
             const double overlap = a - (box.hi.z() - x.z());
             if (overlap > 0.0) {
+                const auto c = uniform ? uniform->surface
+                                       : surfaceContact_.wallCoefficients(a, particles_.mass[i]);
                 Vec3 noHistory = Vec3::Zero(); // frictionless: no tangential spring
-                particles_.force[i] += surfaceContact_.wallForce(-Vec3::UnitZ(), overlap, v, particles_.mass[i],
-                                                          a, noHistory, timeStep_, false);
+                particles_.force[i] += surfaceContact_.wallForce(c, -Vec3::UnitZ(), overlap, v,
+                                                                 noHistory, timeStep_, false);
             }
         }
     }
@@ -292,13 +323,17 @@ void Simulation::checkStability() const
 {
     // A stable trajectory moves no particle by more than half its diameter
     // in one step and keeps overlaps near the allowed one.
+    // Strides |v_i| dt / d_i are ranked without root or division:
+    // |v_i|/d_i > |v_w|/d_w  <=>  |v_i|^2 d_w^2 > |v_w|^2 d_i^2.
     const Index n = particles_.size();
-    double worstStride = 0.0;
     Index worst = 0;
+    double worstV2 = 0.0, worstD2 = 1.0;
     for (Index i = 0; i < n; ++i) {
-        const double stride = particles_.velocity[i].norm() * timeStep_ / particles_.diameter[i];
-        if (!(stride <= worstStride)) { worstStride = stride; worst = i; } // catches NaN
+        const double v2 = particles_.velocity[i].squaredNorm();
+        const double d2 = particles_.diameter[i] * particles_.diameter[i];
+        if (!(v2 * worstD2 <= worstV2 * d2)) { worstV2 = v2; worstD2 = d2; worst = i; } // catches NaN
     }
+    const double worstStride = std::sqrt(worstV2 / worstD2) * timeStep_;
     if (!std::isfinite(worstStride) || !particles_.position[worst].allFinite())
         reportInstability(worst, "non-finite velocity or position");
     if (worstStride > 0.5) {

@@ -22,6 +22,8 @@ namespace magDEM {
 
 // Thrown when the trajectory becomes unphysical; the message names the
 // particle, the force model, the step and a remedy.
+struct UniformPair; // PairKernel.hpp
+
 class InstabilityError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
@@ -67,9 +69,9 @@ public:
 
 private:
     void computeForces();
-    void addExternalForces();
     void addPairForces();
     void addWallForces();
+    void wrapPositions();
     void refreshSlowCadence();
     void updateMagnetisation();
     void checkStability() const;
@@ -87,6 +89,9 @@ private:
     Dipole dipole_;
     Contact contact_;
     Contact surfaceContact_; // the liquid surface: frictionless
+    // Monodisperse scene: the contact constants of every pair and of the
+    // walls, computed once (nullptr when diameters or masses differ).
+    std::unique_ptr<UniformPair> uniformPair_;
 
     LinearDrag drag_;
     std::vector<Vec3> externalForce_;   // gravity + magnetic gradient, per particle

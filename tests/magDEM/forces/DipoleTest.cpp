@@ -82,6 +82,18 @@ TEST(Dipole, ForceIsMinusGradientOfEnergy)
             EXPECT_NEAR((f - minusGrad).norm(), 0.0, 1e-8 * forceScale(rij.norm(), mi, mj))
                 << "rij=" << rij.transpose() << " mhatI=" << mhatI.transpose() << " mhatJ=" << mhatJ.transpose();
         }
+        // The aligned fast path against its own energy, moments along z.
+        const Vec3 z = Vec3::UnitZ();
+        const double step = 1e-6 * rij.norm();
+        Vec3 minusGrad;
+        for (int c = 0; c < 3; ++c) {
+            Vec3 rp = rij, rm = rij;
+            rp[c] += step;
+            rm[c] -= step;
+            minusGrad[c] = -(dip.energyAligned(rp, mi, mj, z) - dip.energyAligned(rm, mi, mj, z)) / (rp[c] - rm[c]);
+        }
+        EXPECT_NEAR((dip.forceAligned(rij, mi, mj, z) - minusGrad).norm(), 0.0, 1e-8 * forceScale(rij.norm(), mi, mj))
+            << "rij=" << rij.transpose();
     }
 }
 

@@ -67,17 +67,25 @@ TEST_P(NeighbourLinkedCellsStencil, EveryImagePairWithinRadiusFoundExactlyOnce)
     cells.build(p.position, box, tc.minCellSize);
     ASSERT_EQ(cells.grid().count, tc.expectedCells);
 
-    // Ordered pairs (i, j) found through the stencil, with multiplicity.
-    std::map<std::pair<Index, Index>, int> found;
-    const auto& slotIndex = cells.binnedIndex();
+    // Ordered pairs (i, j) found through the stencil, with multiplicity,
+    // by the cell-by-cell and the merged-range traversal.
+    std::map<std::pair<Index, Index>, int> byCell, byRange;
+    const auto& binned = cells.binned();
     for (Index i = 0; i < p.size(); ++i) {
-        const Index si = cells.slotOf(i);
-        const Vec3 xi(cells.binnedX()[si], cells.binnedY()[si], cells.binnedZ()[si]);
-        cells.forEachNeighbourCell(cells.cellOf(i), [&](Index c, double sx, double sy) {
-            for (Index s = cells.cellBegin(c); s < cells.cellEnd(c); ++s) {
-                const Vec3 xj(cells.binnedX()[s] + sx, cells.binnedY()[s] + sy, cells.binnedZ()[s]);
-                if ((xj - xi).norm() < tc.radius && slotIndex[s] != i) ++found[{i, slotIndex[s]}];
+        const BinnedParticle& self = binned[cells.slotOf(i)];
+        const Vec3 xi(self.x, self.y, self.z);
+        auto scan = [&](Index begin, Index end, double sx, double sy, auto& found) {
+            for (Index s = begin; s < end; ++s) {
+                const Vec3 xj(binned[s].x + sx, binned[s].y + sy, binned[s].z);
+                if ((xj - xi).norm() < tc.radius && binned[s].index != i)
+                    ++found[{i, binned[s].index}];
             }
+        };
+        cells.forEachCellNear(xi, tc.radius, [&](Index c, double sx, double sy) {
+            scan(cells.cellBegin(c), cells.cellEnd(c), sx, sy, byCell);
+        });
+        cells.forEachRangeNear(xi, tc.radius, [&](Index begin, Index end, double sx, double sy) {
+            scan(begin, end, sx, sy, byRange);
         });
     }
 
@@ -87,7 +95,8 @@ TEST_P(NeighbourLinkedCellsStencil, EveryImagePairWithinRadiusFoundExactlyOnce)
         expected[{j, i}] = 1;
     }
     ASSERT_FALSE(expected.empty());
-    EXPECT_EQ(found, expected);
+    EXPECT_EQ(byCell, expected);
+    EXPECT_EQ(byRange, expected);
 }
 
 // Box length >= 2 radius and cell edge >= radius in every case.
@@ -112,15 +121,15 @@ TEST(NeighbourLinkedCells, EachParticleBinnedOnceWrappedAndClamped)
     std::vector<int> seen(p.size(), 0);
     for (Index c = 0; c < cells.cellCount(); ++c) {
         for (Index s = cells.cellBegin(c); s < cells.cellEnd(c); ++s) {
-            const Index i = cells.binnedIndex()[s];
+            const Index i = cells.binned()[s].index;
             ++seen[i];
             EXPECT_EQ(cells.cellOf(i), c);
             EXPECT_EQ(cells.slotOf(i), s);
             if (s > cells.cellBegin(c)) {
-                EXPECT_LT(cells.binnedIndex()[s - 1], i); // ascending within a cell
+                EXPECT_LT(cells.binned()[s - 1].index, i); // ascending within a cell
             }
 
-            const Vec3 w(cells.binnedX()[s], cells.binnedY()[s], cells.binnedZ()[s]);
+            const Vec3 w(cells.binned()[s].x, cells.binned()[s].y, cells.binned()[s].z);
             EXPECT_EQ(w, box.wrap(p.position[i]));
             EXPECT_GE(w.x(), box.lo.x());
             EXPECT_LT(w.x(), box.hi.x());

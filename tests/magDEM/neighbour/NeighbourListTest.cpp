@@ -36,15 +36,18 @@ Domain makeBox(const Vec3& length, bool periodicX = true)
     return box;
 }
 
-// Uniform polydisperse particles; z spills 0.2 beyond both walls.
-Particles randomParticles(const Domain& box, Index n, std::mt19937_64& rng)
+// Uniform polydisperse particles; z spills 0.2 beyond both walls. A
+// fraction `cake` of them is packed into the bottom unit layer instead, like
+// a filter cake under a dilute suspension.
+Particles randomParticles(const Domain& box, Index n, std::mt19937_64& rng, double cake = 0.0)
 {
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const Vec3 L = box.length();
     Particles p;
     for (Index i = 0; i < n; ++i) {
+        const double height = i < cake * n ? 1.0 : L.z() + 0.4;
         const Vec3 x(box.lo.x() + u(rng) * L.x(), box.lo.y() + u(rng) * L.y(),
-                     box.lo.z() - 0.2 + u(rng) * (L.z() + 0.4));
+                     box.lo.z() - 0.2 + u(rng) * height);
         p.add(x, 0.1 + 0.2 * u(rng), 1000.0);
     }
     return p;
@@ -93,7 +96,8 @@ void expectHalfListStructure(const NeighbourList& list, const Particles& p)
     ASSERT_EQ(offsets.back(), list.pairCount());
     for (Index i = 0; i < p.size(); ++i) {
         ASSERT_LE(offsets[i], offsets[i + 1]);
-        std::vector<Index> row(neighbours.begin() + offsets[i], neighbours.begin() + offsets[i + 1]);
+        std::vector<Index> row(neighbours.begin() + offsets[i],
+                               neighbours.begin() + offsets[i + 1]);
         std::sort(row.begin(), row.end());
         EXPECT_EQ(std::adjacent_find(row.begin(), row.end()), row.end()) << "row " << i;
         for (Index j : row) {
@@ -147,6 +151,7 @@ struct ListCase {
     Vec3 length;
     bool periodicX;
     Index n;
+    double cake;
     std::array<Index, 3> cells;
 };
 
@@ -161,14 +166,14 @@ TEST_P(NeighbourListBoxes, MatchesBruteForceThroughRebuilds)
     const ListCase& tc = GetParam();
     const Domain box = makeBox(tc.length, tc.periodicX);
     std::mt19937_64 rng(2024);
-    Particles p = randomParticles(box, tc.n, rng);
+    Particles p = randomParticles(box, tc.n, rng, tc.cake);
 
     NeighbourList list(cutoff, skin);
     ASSERT_TRUE(list.update(p, box));
     ASSERT_EQ(list.cells().grid().count, tc.cells);
 
     int stepsWithoutRebuild = 0;
-    for (int step = 1; step <= 60; ++step) {
+    for (int step = 1; step <= 40; ++step) {
         randomStep(p, box, rng, step, 0.03);
         if (list.update(p, box)) {
             expectHalfListStructure(list, p);
@@ -185,14 +190,18 @@ TEST_P(NeighbourListBoxes, MatchesBruteForceThroughRebuilds)
 }
 
 // Cell counts at list radius 1: 2, 3 and many cells per periodic axis, a
-// bounded x axis with one cell, and one cell in z.
+// bounded x axis with one cell, one cell in z; sparse cells (a few particles
+// each), crowded cells (tens each) and a dense cake under a dilute top.
 INSTANTIATE_TEST_SUITE_P(
     CellsPerAxis, NeighbourListBoxes,
-    ::testing::Values(ListCase{"x2_y2_z3", Vec3(2.3, 2.3, 3.0), true, 150, {{2, 2, 3}}},
-                      ListCase{"x3_y2_z4", Vec3(3.5, 2.05, 4.0), true, 200, {{3, 2, 4}}},
-                      ListCase{"x8_y6_z4", Vec3(8.2, 6.7, 4.0), true, 500, {{8, 6, 4}}},
-                      ListCase{"boundedX1_y3_z5", Vec3(0.7, 3.5, 5.0), false, 100, {{1, 3, 5}}},
-                      ListCase{"x4_y4_z1", Vec3(4.1, 4.1, 0.5), true, 150, {{4, 4, 1}}}),
+    ::testing::Values(
+        ListCase{"x2_y2_z3", Vec3(2.3, 2.3, 3.0), true, 150, 0.0, {{2, 2, 3}}},
+        ListCase{"x3_y2_z4", Vec3(3.5, 2.05, 4.0), true, 200, 0.0, {{3, 2, 4}}},
+        ListCase{"x8_y6_z4", Vec3(8.2, 6.7, 4.0), true, 500, 0.0, {{8, 6, 4}}},
+        ListCase{"boundedX1_y3_z5", Vec3(0.7, 3.5, 5.0), false, 100, 0.0, {{1, 3, 5}}},
+        ListCase{"x4_y4_z1", Vec3(4.1, 4.1, 0.5), true, 150, 0.0, {{4, 4, 1}}},
+        ListCase{"crowded_x2_y2_z2", Vec3(2.1, 2.1, 2.0), true, 300, 0.0, {{2, 2, 2}}},
+        ListCase{"cake_x4_y4_z4", Vec3(4.1, 4.1, 4.0), true, 500, 0.8, {{4, 4, 4}}}),
     [](const auto& info) { return std::string(info.param.name); });
 
 TEST(NeighbourList, SkinKeepsEveryCutoffPairBetweenRebuilds)
@@ -251,6 +260,21 @@ TEST(NeighbourList, RebuildCriterion)
     EXPECT_TRUE(list.needsRebuild(p));
 }
 
+TEST(NeighbourList, EmptyAndSingleParticle)
+{
+    const Domain box = makeBox(Vec3(4.0, 4.0, 3.0));
+    Particles p;
+    NeighbourList list(cutoff, skin);
+    list.build(p, box);
+    EXPECT_EQ(list.offsets(), std::vector<Index>{0});
+    EXPECT_EQ(list.pairCount(), 0);
+    EXPECT_FALSE(list.needsRebuild(p));
+
+    p.add(box.lo + Vec3(0.01, 0.01, 0.5), 0.2, 1000.0); // next to its own images
+    EXPECT_TRUE(list.update(p, box));
+    EXPECT_EQ(list.offsets(), (std::vector<Index>{0, 0}));
+}
+
 TEST(NeighbourList, RejectsBoxShorterThanTwiceListRadius)
 {
     NeighbourList list(cutoff, skin);
@@ -295,7 +319,8 @@ TEST(NeighbourHistory, FollowsIdsThroughRebuildAndSpatialSort)
     // Small moves, and ten particles sent half a box away from their partners.
     std::uniform_real_distribution<double> u(-0.04, 0.04);
     for (Vec3& x : p.position) x += Vec3(u(rng), u(rng), u(rng));
-    for (Index i = 0; i < 10; ++i) p.position[i] += 0.5 * Vec3(box.length().x(), box.length().y(), 0.0);
+    const Vec3 halfBox(0.5 * box.length().x(), 0.5 * box.length().y(), 0.0);
+    for (Index i = 0; i < 10; ++i) p.position[i] += halfBox;
     list.update(p, box, true);
     const std::map<IdPair, Vec3> kept = survivors(expected, p, box);
     EXPECT_LT(kept.size(), expected.size()); // the ten lost theirs

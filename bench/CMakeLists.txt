@@ -1,0 +1,10 @@
+# Benchmarks of magDEM against the peers (LIGGGHTS, LAMMPS): plain timed
+# executables, not tests (nothing here is registered with ctest).
+# bench/runPeerComparison builds them, runs them and the peers, prints the table.
+add_library(magDEMBenchSupport STATIC BenchSupport.cpp)
+target_link_libraries(magDEMBenchSupport PUBLIC magDEM)
+
+foreach(bench Settle)
+  add_executable(magDEMBench${bench} ${bench}Bench.cpp)
+  target_link_libraries(magDEMBench${bench} PRIVATE magDEMBenchSupport)
+endforeach()
