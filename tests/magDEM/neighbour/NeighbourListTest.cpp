@@ -228,6 +228,34 @@ TEST(NeighbourList, SkinKeepsEveryCutoffPairBetweenRebuilds)
     EXPECT_LE(list.rebuildCount(), steps / 3);
 }
 
+TEST(NeighbourList, HeadOnApproachIsCaughtInTime)
+{
+    // Pairs start just outside the list radius and close in head on, the
+    // worst case for the skin: each particle may move skin / 2 unseen.
+    const Domain box = makeBox(Vec3(12.0, 12.0, 3.0));
+    Particles p;
+    std::vector<Vec3> velocity;
+    for (int k = 0; k < 16; ++k) {
+        const Vec3 centre = box.lo + Vec3(1.5 + 3.0 * (k % 4), 1.5 + 3.0 * (k / 4), 1.5);
+        const Vec3 axis = Vec3(1.0, 0.1 * k, 0.05 * k).normalized();
+        const double gap = listRadius * (1.0 + 0.001 * k);
+        p.add(centre - 0.5 * gap * axis, 0.2, 1000.0);
+        p.add(centre + 0.5 * gap * axis, 0.2, 1000.0);
+        velocity.push_back(0.004 * skin * axis);
+        velocity.push_back(-0.004 * skin * axis);
+    }
+    NeighbourList list(cutoff, skin);
+    list.build(p, box);
+    ASSERT_EQ(list.pairCount(), 0);
+    for (int step = 1; step <= 300; ++step) {
+        for (Index i = 0; i < p.size(); ++i) p.position[i] += velocity[i];
+        list.update(p, box);
+        ASSERT_EQ(listPairs(list, p, box, cutoff), referencePairs(p, box, cutoff))
+            << "at step " << step;
+    }
+    EXPECT_EQ(listPairs(list, p, box, cutoff).size(), 16u); // all have met
+}
+
 TEST(NeighbourList, RebuildCriterion)
 {
     const Domain box = makeBox(Vec3(4.0, 4.0, 3.0));
