@@ -27,23 +27,37 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
     #include "createFields.H"
 
-    particles.write();
+    if (!isFile(magDEMCloud::stateFile(runTime, runTime.timeName())))
+    {
+        particles.writeParticles();  // the initial state
+    }
 
     Info<< "\nStarting time loop\n" << endl;
 
-    while (runTime.loop())
+    while (runTime.run())
     {
+        ++runTime;
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
-        flow->evolve();
-        particles.setLiquidVelocity(flow->superficialVelocity());
+        // the liquid first (from the current cake), then the particles
+        flow->evolve(particles, runTime.deltaTValue());
         particles.evolve(runTime.deltaTValue());
         particles.report();
 
-        runTime.write();
-        if (runTime.writeTime())
+        const bool lastStep = flow->finished();
+        if (lastStep)
         {
-            particles.write();
+            Info<< "The flow model has finished: ending the run" << endl;
+            runTime.writeAndEnd();
+        }
+        else
+        {
+            runTime.write();
+        }
+        if (runTime.writeTime() || lastStep)
+        {
+            particles.writeParticles();
+            flow->write();
         }
 
         runTime.printExecutionTime(Info);

@@ -2,6 +2,7 @@
 #include "readMagDEMSettings.H"
 #include "Time.H"
 
+#include "magDEM/io/ParticleState.hpp"
 #include "magDEM/scene/ForceAudit.hpp"
 
 #include <sstream>
@@ -34,14 +35,50 @@ void guarded(const char* what, Call&& call)
 } // End anonymous namespace
 
 
-Foam::magDEMCloud::magDEMCloud(const fvMesh& mesh, const dictionary& dict)
+namespace Foam
+{
+    defineTypeNameAndDebug(magDEMCloud, 0);
+}
+
+
+Foam::fileName Foam::magDEMCloud::stateFile(const Time& runTime, const word& timeName)
+{
+    return runTime.path()/timeName/"uniform"/"magDEM"/"particles.dat";
+}
+
+
+Foam::magDEMCloud::magDEMCloud
+(
+    const fvMesh& mesh,
+    const dictionary& dict,
+    scalar liquidSpeed
+)
 :
+    regIOobject
+    (
+        IOobject("magDEMCloud", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE)
+    ),
     mesh_(mesh),
     writer_(mesh.time().path()/"VTK", "particles")
 {
-    const magDEM::SceneSettings settings = magDEMInput::readSceneSettings(dict, mesh);
-    magDEM::Particles particles =
-        magDEMInput::readInitialParticles(dict, settings, mesh.time().path());
+    magDEM::SceneSettings settings = magDEMInput::readSceneSettings(dict, mesh);
+    settings.auditLiquidSpeed = liquidSpeed;
+
+    const fileName restart(stateFile(mesh.time(), mesh.time().timeName()));
+    magDEM::Particles particles;
+    if (isFile(restart))
+    {
+        Info<< "magDEM: continuing from " << restart << endl;
+        guarded("reading the particle state", [&]
+        {
+            particles = magDEM::readParticleState(restart, settings.solidDensity);
+        });
+        writer_.resume(mesh.time().value());
+    }
+    else
+    {
+        particles = magDEMInput::readInitialParticles(dict, settings, mesh.time().path());
+    }
 
     guarded("building the scene", [&]
     {
@@ -73,11 +110,14 @@ void Foam::magDEMCloud::evolve(scalar deltaT)
 }
 
 
-void Foam::magDEMCloud::write()
+void Foam::magDEMCloud::writeParticles()
 {
+    const fileName state(stateFile(mesh_.time(), mesh_.time().timeName()));
+    mkDir(state.path());
     guarded("writing the particles", [&]
     {
         writer_.write(simulation_->particles(), mesh_.time().value());
+        magDEM::writeParticleState(state, simulation_->particles());
     });
 }
 

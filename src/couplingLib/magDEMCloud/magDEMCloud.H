@@ -6,7 +6,13 @@ Description
     The DEM side of magFiltFoam: builds the magDEM scene from
     constant/magDEMProperties and the mesh, prints the force audit, advances
     the particles over each solver time step in DEM substeps, and writes
-    them for ParaView as VTK/particles.vtp.series at every write time.
+    them at every write time: for ParaView as VTK/particles.vtp.series and,
+    for restarts and post-processing, as <time>/uniform/magDEM/particles.dat.
+    A run that starts from a time with that file continues from its state
+    (contact history is re-formed).
+
+    The cloud is registered on the mesh as "magDEMCloud", so that function
+    objects find the particles during the run.
 
     Errors of the DEM (bad settings, an unstable trajectory) stop the run
     with a FatalError carrying the diagnosis; time directories already
@@ -22,6 +28,7 @@ SourceFiles
 
 #include "fvMesh.H"
 #include "IOdictionary.H"
+#include "regIOobject.H"
 
 #include "magDEM/io/VtkWriter.hpp"
 #include "magDEM/scene/Simulation.hpp"
@@ -32,6 +39,8 @@ namespace Foam
 {
 
 class magDEMCloud
+:
+    public regIOobject
 {
     const fvMesh& mesh_;
     std::unique_ptr<magDEM::Simulation> simulation_;
@@ -39,7 +48,13 @@ class magDEMCloud
 
 public:
 
-    magDEMCloud(const fvMesh& mesh, const dictionary& dict);
+    TypeName("magDEMCloud");
+
+    //- Build the scene; liquidSpeed weighs the drag in the force audit
+    magDEMCloud(const fvMesh& mesh, const dictionary& dict, scalar liquidSpeed);
+
+    //- Path of the particle state of a time directory
+    static fileName stateFile(const Time& runTime, const word& timeName);
 
     //- Advance the particles over deltaT in substeps of the DEM time step
     void evolve(scalar deltaT);
@@ -47,8 +62,11 @@ public:
     //- Uniform liquid velocity felt by every particle [m/s]
     void setLiquidVelocity(const vector& u);
 
-    //- Write the particles (VTK series) for the current time
-    void write();
+    //- Write the particles (VTK series and state) for the current time
+    void writeParticles();
+
+    //- The registry entry writes nothing itself
+    bool writeData(Ostream&) const override { return true; }
 
     //- Report of the step: particles, substeps, neighbour pairs
     void report() const;

@@ -66,9 +66,21 @@ std::string VtkSeriesWriter::write(const Particles& p, double time)
     return path;
 }
 
-void VtkSeriesWriter::truncateAfter(double t)
+void VtkSeriesWriter::resume(double t)
 {
-    while (!frames_.empty() && frames_.back().second >= t) frames_.pop_back();
+    frames_.clear();
+    std::ifstream in(directory_ + "/" + stem_ + ".vtp.series");
+    std::string line;
+    while (std::getline(in, line)) {
+        // one frame per line: { "name" : "<file>", "time" : <t> }
+        const auto nameKey = line.find("\"name\"");
+        const auto timeKey = line.find("\"time\"");
+        if (nameKey == std::string::npos || timeKey == std::string::npos) continue;
+        const auto open = line.find('"', line.find(':', nameKey) + 1);
+        const auto close = line.find('"', open + 1);
+        const double time = std::stod(line.substr(line.find(':', timeKey) + 1));
+        if (time <= t) frames_.emplace_back(line.substr(open + 1, close - open - 1), time);
+    }
 }
 
 void VtkSeriesWriter::writeSeriesIndex() const

@@ -21,8 +21,10 @@ public:
     // Returns the path of the file written.
     std::string write(const Particles& particles, double time);
 
-    // Resume a series: forget frames with time >= t (a restarted run rewrites them).
-    void truncateAfter(double t);
+    // Continue an existing series from time t: keep the frames of the
+    // index file up to t (the restart state itself), drop the later ones
+    // (a restarted run rewrites them).
+    void resume(double t);
 
 private:
     void writeSeriesIndex() const;

@@ -34,6 +34,8 @@ SourceFiles
 namespace Foam
 {
 
+class magDEMCloud;
+
 class flowModel
 {
 protected:
@@ -61,11 +63,20 @@ public:
 
     virtual ~flowModel() = default;
 
-    //- Superficial liquid velocity far from the particles [m/s]
-    virtual vector superficialVelocity() const = 0;
+    //- Liquid speed that characterises the scene [m/s], for the force
+    //  audit and the contact force scale (e.g. the filtrate velocity
+    //  through the clean filter medium)
+    virtual scalar characteristicSpeed() const = 0;
 
-    //- Advance the liquid over the current time step
-    virtual void evolve() = 0;
+    //- Advance the liquid over deltaT: set the liquid velocity the
+    //  particles feel and move the liquid surface
+    virtual void evolve(magDEMCloud& cloud, scalar deltaT) = 0;
+
+    //- True when the run has nothing left to do (e.g. no liquid left)
+    virtual bool finished() const { return false; }
+
+    //- Write the model's state for the current time (restart, tables)
+    virtual void write() const {}
 };
 
 } // End namespace Foam

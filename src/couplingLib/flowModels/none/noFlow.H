@@ -35,9 +35,10 @@ public:
 
     noFlow(const fvMesh& mesh, const dictionary& dict);
 
-    vector superficialVelocity() const override { return Zero; }
+    scalar characteristicSpeed() const override { return 0; }
 
-    void evolve() override {}
+    //- The liquid is at rest: nothing to advance
+    void evolve(magDEMCloud&, scalar) override {}
 };
 
 } // End namespace flowModels

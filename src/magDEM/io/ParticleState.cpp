@@ -1,0 +1,55 @@
+#include "magDEM/io/ParticleState.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace magDEM {
+
+void writeParticleState(const std::string& path, const Particles& p)
+{
+    const std::string temporary = path + ".tmp";
+    {
+        std::FILE* f = std::fopen(temporary.c_str(), "w");
+        if (!f) throw std::runtime_error("cannot write particle state '" + temporary + "'");
+        std::fprintf(f, "# magDEM particle state: id x y z vx vy vz d (SI units)\n");
+        for (Index i = 0; i < p.size(); ++i) {
+            const Vec3& x = p.position[i];
+            const Vec3& v = p.velocity[i];
+            std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                         static_cast<long long>(p.id[i]), x.x(), x.y(), x.z(), v.x(), v.y(), v.z(),
+                         p.diameter[i]);
+        }
+        if (std::fclose(f) != 0) throw std::runtime_error("error writing particle state '" + temporary + "'");
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+        throw std::runtime_error("cannot rename '" + temporary + "' to '" + path + "'");
+}
+
+Particles readParticleState(const std::string& path, double solidDensity)
+{
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot open particle state '" + path + "'");
+    Particles p;
+    std::string line;
+    long lineNumber = 0;
+    while (std::getline(in, line)) {
+        ++lineNumber;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        long long id;
+        double x, y, z, vx, vy, vz, d;
+        if (!(fields >> id >> x >> y >> z >> vx >> vy >> vz >> d) || d <= 0.0)
+            throw std::runtime_error(path + ":" + std::to_string(lineNumber)
+                                     + ": expected 'id x y z vx vy vz d' with d > 0");
+        const Index i = p.add(Vec3(x, y, z), d, solidDensity, Vec3(vx, vy, vz));
+        p.id[i] = id;
+    }
+    if (p.size() == 0) throw std::runtime_error("particle state '" + path + "' holds no particle");
+    p.nextId = *std::max_element(p.id.begin(), p.id.end()) + 1;
+    return p;
+}
+
+} // namespace magDEM

@@ -1,0 +1,24 @@
+// magDEM: the particle state as a plain text table, for restarts and for
+// post-processing of written time directories:
+//
+//   # magDEM particle state: id x y z vx vy vz d (SI units)
+//   0 1.25e-05 ... 5e-06
+//
+// Values are written with 17 significant digits, so a restart continues
+// from the same positions and velocities to the last bit. Contact history
+// (tangential springs) is not part of the state: a restarted run re-forms it.
+#pragma once
+
+#include "magDEM/core/Particles.hpp"
+
+#include <string>
+
+namespace magDEM {
+
+void writeParticleState(const std::string& path, const Particles& particles);
+
+// Masses from the solid density. Throws std::runtime_error naming the file
+// and line on a malformed row.
+Particles readParticleState(const std::string& path, double solidDensity);
+
+} // namespace magDEM
