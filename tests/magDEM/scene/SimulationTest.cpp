@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <fstream>
 
 using namespace magDEM;
 
@@ -266,4 +267,22 @@ TEST(Insertion, ReachesTargetFractionWithoutOverlapAndIsReproducible)
             ASSERT_GE(box.minimumImage(a.position[i] - a.position[j]).norm(), 5e-6);
     const Particles b = insertRandom(box, in);
     EXPECT_EQ(std::memcmp(a.position.data(), b.position.data(), a.size() * sizeof(Vec3)), 0);
+}
+
+TEST(Insertion, ReadsPositionsFromFileAndNamesBadLines)
+{
+    const std::string path = testing::TempDir() + "/positions.dat";
+    std::ofstream(path) << "# x y z d\n1e-5 2e-5 3e-5 5e-6\n\n2e-5 2e-5 3e-5 4e-6  # second\n";
+    const Particles p = readPositions(path, 1400.0);
+    ASSERT_EQ(p.size(), 2);
+    EXPECT_DOUBLE_EQ(p.position[1].x(), 2e-5);
+    EXPECT_DOUBLE_EQ(p.diameter[1], 4e-6);
+    EXPECT_DOUBLE_EQ(p.mass[0], 1400.0 * sphereVolume(5e-6));
+    std::ofstream(path) << "1e-5 2e-5 3e-5 5e-6\n1e-5 2e-5\n";
+    try {
+        readPositions(path, 1400.0);
+        FAIL() << "no error";
+    } catch (const std::runtime_error& e) {
+        EXPECT_NE(std::string(e.what()).find("positions.dat:2"), std::string::npos) << e.what();
+    }
 }
