@@ -85,6 +85,8 @@ Foam::magDEMCloud::magDEMCloud
         simulation_ = std::make_unique<magDEM::Simulation>(settings, std::move(particles));
     });
 
+    voxels_ = std::make_unique<meshVoxels>(mesh, simulation_->domain());
+
     const auto& sim = *simulation_;
     double meanDiameter = 0;
     for (double d : sim.particles().diameter) meanDiameter += d;
@@ -134,4 +136,5 @@ void Foam::magDEMCloud::report() const
 void Foam::magDEMCloud::setLiquidVelocity(const vector& u)
 {
     simulation_->setLiquidVelocity(magDEM::Vec3(u.x(), u.y(), u.z()));
+    liquidSpeed_ = mag(u);
 }

@@ -29,6 +29,7 @@ SourceFiles
 #include "fvMesh.H"
 #include "IOdictionary.H"
 #include "regIOobject.H"
+#include "cakeState.H"
 
 #include "magDEM/io/VtkWriter.hpp"
 #include "magDEM/scene/Simulation.hpp"
@@ -45,6 +46,8 @@ class magDEMCloud
     const fvMesh& mesh_;
     std::unique_ptr<magDEM::Simulation> simulation_;
     magDEM::VtkSeriesWriter writer_;
+    std::unique_ptr<meshVoxels> voxels_;
+    scalar liquidSpeed_ = 0;
 
 public:
 
@@ -70,6 +73,12 @@ public:
 
     //- Report of the step: particles, substeps, neighbour pairs
     void report() const;
+
+    //- The mesh as the voxel grid of the cake analysis
+    const meshVoxels& voxels() const { return *voxels_; }
+
+    //- Magnitude of the liquid velocity last set [m/s]
+    scalar liquidSpeed() const { return liquidSpeed_; }
 
     magDEM::Simulation& simulation() { return *simulation_; }
     const magDEM::Simulation& simulation() const { return *simulation_; }

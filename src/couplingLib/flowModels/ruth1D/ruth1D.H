@@ -1,0 +1,89 @@
+/*---------------------------------------------------------------------------*\
+Class
+    Foam::flowModels::ruth1D
+
+Description
+    One-dimensional filtration by the Ruth law (S16) with the cake's
+    Kozeny-Carman resistance (S17):
+
+        v = dp / (eta (R_m + h_c r_c)),   r_c = 36 k0 tau^2 (1-eps)^2 / (d^2 eps^3)
+
+    h_c, eps and tau come from the cake analysis of the particles on the
+    case mesh, refreshed every analysisInterval. Every particle feels Stokes
+    drag against the liquid velocity (0 0 -v). The liquid surface of the
+    batch (Nutsche) filter descends with the filtrate, dz_s/dt = -v; the run
+    ends when the surface reaches the cake. The filtrate volume
+    V(t) = A int v dt and v(t) are written to
+    postProcessing/ruth1D/<startTime>/filtration.dat.
+
+Usage
+    \verbatim
+    flowModel   ruth1D;
+    ruth1DProps
+    {
+        pressureDifference  60000;  // Pa
+        mediumResistance    1e9;    // R_m, 1/m
+        analysisInterval    1e-4;   // s, cake analysis cadence
+    }
+    cakeAnalysisProps { ... }       // see doc/theory/cakeAnalysis.md
+    \endverbatim
+
+SourceFiles
+    ruth1D.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef flowModels_ruth1D_H
+#define flowModels_ruth1D_H
+
+#include "flowModel.H"
+#include "OFstream.H"
+#include "cakeState.H"
+
+namespace Foam
+{
+namespace flowModels
+{
+
+class ruth1D
+:
+    public flowModel
+{
+    scalar pressureDifference_;
+    scalar mediumResistance_;
+    scalar viscosity_;
+    scalar analysisInterval_;
+    dictionary analysisDict_;
+
+    scalar filterArea_;
+    scalar surfaceHeight_;
+    scalar filtrateVolume_;
+    scalar velocity_;
+    scalar lastAnalysisTime_;
+    bool finished_;
+    cakeState cake_;
+
+    mutable autoPtr<OFstream> table_;
+
+    void analyse(const magDEMCloud& cloud);
+    void writeRow();
+
+public:
+
+    TypeName("ruth1D");
+
+    ruth1D(const fvMesh& mesh, const dictionary& dict);
+
+    scalar characteristicSpeed() const override;
+
+    void evolve(magDEMCloud& cloud, scalar deltaT) override;
+
+    bool finished() const override { return finished_; }
+
+    void write() const override;
+};
+
+} // End namespace flowModels
+} // End namespace Foam
+
+#endif
