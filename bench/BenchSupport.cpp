@@ -12,10 +12,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace bench {
 
 using namespace magDEM;
@@ -60,15 +56,6 @@ void printResult(const std::string& part, long n, int threads, long steps, int r
     std::printf("RESULT\tmagDEM\t%s\t%ld\t%d\t%ld\t%d\t%.6g\t%.4g\n", part.c_str(), n, threads,
                 steps, rep, seconds, double(n) * double(steps) / seconds);
     std::fflush(stdout);
-}
-
-int threadCount()
-{
-#ifdef _OPENMP
-    return omp_get_max_threads();
-#else
-    return 1;
-#endif
 }
 
 Bed readDump(const std::string& path, double density)
@@ -133,6 +120,18 @@ std::vector<int> contactCounts(const Simulation& sim)
             }
         }
     return count;
+}
+
+void printListStatistics(const std::string& part, const Simulation& sim)
+{
+    const std::vector<int> contacts = contactCounts(sim);
+    double sum = 0.0;
+    for (int c : contacts) sum += c;
+    const double n = sim.particles().size();
+    std::printf("# %s: mean contacts per sphere %.4f, list pairs per sphere %.3f, %lld list builds"
+                " in %ld steps\n",
+                part.c_str(), sum / n, sim.neighbourList().pairCount() / n,
+                static_cast<long long>(sim.neighbourList().rebuildCount()), sim.stepCount());
 }
 
 void writeDump(const std::string& path, const Simulation& sim, long step)

@@ -54,9 +54,6 @@ double timeSteps(magDEM::Simulation& sim, long steps);
 void printResult(const std::string& part, long n, int threads, long steps, int rep,
                  double seconds);
 
-// Threads the force loop runs on (1 without OpenMP).
-int threadCount();
-
 // A periodic bed as read from a text dump: box, particles (ids from the dump).
 struct Bed {
     magDEM::Domain box;
@@ -77,6 +74,9 @@ Bed tile(const Bed& bed, int kx, int ky);
 
 // Particle-particle contacts (overlap > 0) of each particle, by storage index.
 std::vector<int> contactCounts(const magDEM::Simulation& sim);
+
+// "# part: mean contacts per sphere, list pairs per sphere, list builds" at the end of a run.
+void printListStatistics(const std::string& part, const magDEM::Simulation& sim);
 
 // The solid-fraction profile of peers/tools/phi_profile.py (exact sphere-slab
 // volumes, slabs of 0.25 d, bulk between 2 d above the floor and 2 d below

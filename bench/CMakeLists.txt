@@ -4,7 +4,7 @@
 add_library(magDEMBenchSupport STATIC BenchSupport.cpp)
 target_link_libraries(magDEMBenchSupport PUBLIC magDEM)
 
-foreach(bench Settle)
+foreach(bench Settle Dipole Filtration)
   add_executable(magDEMBench${bench} ${bench}Bench.cpp)
   target_link_libraries(magDEMBench${bench} PRIVATE magDEMBenchSupport)
 endforeach()

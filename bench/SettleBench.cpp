@@ -21,7 +21,7 @@
 //
 //   magDEMBenchSettle --n 10000 [--parts ASB] [--steps 2000] [--settle 18000]
 //       [--dense-steps 2000] [--reps 3] [--bed DUMP] [--tile 1] [--dump FILE]
-//       [--seed 1] [--slow-interval 1000]
+//       [--seed 1] [--slow-interval 1000] [--threads 1]
 #include "BenchSupport.hpp"
 
 #include "magDEM/core/Random.hpp"
@@ -40,7 +40,7 @@ constexpr double density = 2500.0;
 constexpr double spacing = 1.2 * diameter;
 constexpr int layers = 16;
 
-SceneSettings settleScene(const Domain& box, int slowInterval)
+SceneSettings settleScene(const Domain& box, int slowInterval, int threads)
 {
     SceneSettings s;
     s.domain = box;
@@ -62,6 +62,7 @@ SceneSettings settleScene(const Domain& box, int slowInterval)
     s.integration.timeStep = 1e-5;
     s.integration.slowInterval = slowInterval;
     s.neighbours.skinDiameters = 0.2;
+    s.threads = threads;
     return s;
 }
 
@@ -122,7 +123,7 @@ int main(int argc, char** argv)
     const std::string dumpPath = opt.get("dump", "");
     const std::uint64_t seed = static_cast<std::uint64_t>(opt.integer("seed", 1));
     const int slowInterval = static_cast<int>(opt.integer("slow-interval", 1000));
-    const int threads = bench::threadCount();
+    const int threads = static_cast<int>(opt.integer("threads", 1));
 
     const int nx = std::max(1, static_cast<int>(std::lround(std::sqrt(nRequested / 16.0))));
     const long n = long(layers) * nx * nx;
@@ -132,13 +133,14 @@ int main(int argc, char** argv)
 
     if (parts.find('A') != std::string::npos)
         for (int rep = 1; rep <= reps; ++rep) {
-            Simulation sim(settleScene(box, slowInterval), jitteredLattice(nx, seed));
+            Simulation sim(settleScene(box, slowInterval, threads), jitteredLattice(nx, seed));
             bench::printResult("fall", n, threads, steps, rep, bench::timeSteps(sim, steps));
+            if (rep == 1) bench::printListStatistics("fall", sim);
         }
 
     std::optional<bench::Bed> settled;
     if (parts.find('S') != std::string::npos) {
-        Simulation sim(settleScene(box, slowInterval), jitteredLattice(nx, seed));
+        Simulation sim(settleScene(box, slowInterval, threads), jitteredLattice(nx, seed));
         const double t = bench::timeSteps(sim, steps + settle);
         std::cout << "# settle: " << steps + settle << " steps in " << t << " s, final KE "
                   << kineticEnergy(sim.particles()) << " J, " << sim.neighbourList().rebuildCount()
@@ -160,16 +162,10 @@ int main(int argc, char** argv)
         }
         const long nBed = bed.particles.size();
         for (int rep = 1; rep <= reps; ++rep) {
-            Simulation sim(settleScene(bed.box, slowInterval), bed.particles);
+            Simulation sim(settleScene(bed.box, slowInterval, threads), bed.particles);
             bench::printResult("dense", nBed, threads, denseSteps, rep,
                                bench::timeSteps(sim, denseSteps));
-            if (rep == 1) {
-                const auto contacts = bench::contactCounts(sim);
-                double sum = 0.0;
-                for (int c : contacts) sum += c;
-                std::printf("# dense bed: mean contacts per sphere %.4f, %lld list builds\n",
-                            sum / nBed, static_cast<long long>(sim.neighbourList().rebuildCount()));
-            }
+            if (rep == 1) bench::printListStatistics("dense", sim);
         }
     }
     return 0;

@@ -117,8 +117,9 @@ struct Contact {
     // Total contact force on i, N. n: unit, from j to i; overlap > 0, m;
     // vRel = v_i - v_j; tangentialDisplacement: this contact's history xi,
     // updated (zero at first touch; the caller drops it when the contact ends).
-    Vec3 force(const PairCoefficients& c, const Vec3& n, double overlap, const Vec3& vRel,
-               Vec3& tangentialDisplacement, double dt) const
+    [[gnu::always_inline]] Vec3 force(const PairCoefficients& c, const Vec3& n, double overlap,
+                                      const Vec3& vRel, Vec3& tangentialDisplacement,
+                                      double dt) const
     {
         return evaluate(c, n, overlap, vRel, tangentialDisplacement, dt, true);
     }

@@ -57,28 +57,32 @@ inline double periodicImage(double d, double length, double halfLength)
     return d - (d > halfLength ? length : 0.0) + (d < -halfLength ? length : 0.0);
 }
 
-// Adds every active pair force to p.force (Newton's third law applied).
-// Returns the largest overlap / allowed overlap seen.
+// Adds the pair forces of the list rows [firstRow, lastRow) to `force`
+// (indexed like the particles; Newton's third law applied, so entries outside
+// the rows change too). Returns the largest overlap / allowed overlap seen.
+// Rows are independent, so disjoint row ranges may run concurrently, each
+// into its own force array (Simulation sums them in a fixed order).
 //
-// Each row i is done in two passes: the first, without data-dependent
-// branches, computes the separations, keeps the pairs within reach (the
-// cut-off, or contact when contact is the only pair law) and releases the
-// tangential spring of every open contact; the second evaluates the laws on
-// the kept pairs only. A dense bed has about as many open as closed pairs in
-// its list, so a single pass would mispredict the contact test half the time.
+// Rows are taken in blocks of blockRows particles, each in two passes. The
+// first, without data-dependent branches, computes the separations, keeps
+// the pairs within reach (the cut-off, or contact when contact is the only
+// pair law) and notes the open contacts whose tangential spring is still
+// set; the second evaluates the laws on the kept pairs of the whole block.
+// A dense bed has about as many open as closed pairs in its list, so one
+// pass per row would mispredict the contact test half the time.
 template <bool VdW, bool DL, bool Dip, bool Cont>
-double accumulatePairForces(Particles& p, const Domain& domain, NeighbourList& list,
-                            const PairLaws& laws, double dt)
+double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRow, Index lastRow,
+                            const Domain& domain, NeighbourList& list, const PairLaws& laws,
+                            double dt)
 {
     constexpr bool longRange = VdW || DL || Dip;
+    constexpr Index blockRows = 64;
     double maxOverlapRatio = 0.0;
-    const Index n = p.size();
     const Index* const offsets = list.offsets().data();
     const Index* const neighbours = list.neighbours().data();
     Vec3* const history = list.history().data();
     const Vec3* const x = p.position.data();
     const Vec3* const v = p.velocity.data();
-    Vec3* const force = p.force.data();
     const Vec3 L = domain.length();
     const double Lx = L.x(), Ly = L.y();
     const double inf = std::numeric_limits<double>::infinity(); // bounded axis: no image
@@ -88,57 +92,68 @@ double accumulatePairForces(Particles& p, const Domain& domain, NeighbourList& l
     const auto radius = [&](Index i) { return uniform ? uniform->radius : 0.5 * p.diameter[i]; };
 
     struct Near {
-        Vec3 rij; // x_i - x_j, minimum image
+        Vec3 rij;   // x_i - x_j, minimum image
         double r2;
-        Index k;  // list entry
+        Index i, k; // row and list entry
     };
-    std::vector<Near> near;
+    std::vector<Near> near;     // kept pairs of the block
+    std::vector<Index> opened;  // list entries of contacts that just opened
 
-    for (Index i = 0; i < n; ++i) {
-        const Vec3 xi = x[i];
-        const double ai = radius(i);
-        const Index begin = offsets[i], end = offsets[i + 1];
-        if (near.size() < static_cast<std::size_t>(end - begin)) near.resize(end - begin);
-
-        Index kept = 0;
-        for (Index k = begin; k < end; ++k) {
-            const Index j = neighbours[k];
-            const Vec3 d = xi - x[j];
-            const Vec3 rij(periodicImage(d.x(), Lx, halfLx), periodicImage(d.y(), Ly, halfLy), d.z());
-            const double r2 = rij.squaredNorm();
-            const double contactDistance = ai + radius(j);
-            const double reach = longRange ? laws.cutoffFactor * contactDistance : contactDistance;
-            near[kept] = {rij, r2, k};
-            kept += r2 < reach * reach;
-            if constexpr (Cont) {
-                // Contact open: the tangential spring is released (written
-                // only if set, so open pairs leave their cache lines clean).
-                Vec3& h = history[k];
-                if ((r2 >= contactDistance * contactDistance)
-                    & ((h.x() != 0.0) | (h.y() != 0.0) | (h.z() != 0.0)))
-                    h.setZero();
-            }
+    for (Index first = firstRow; first < lastRow; first += blockRows) {
+        const Index last = std::min(lastRow, first + blockRows);
+        const auto entries = static_cast<std::size_t>(offsets[last] - offsets[first]);
+        if (near.size() < entries) {
+            near.resize(entries);
+            opened.resize(entries);
         }
 
-        Vec3 fi = Vec3::Zero();
+        // Pass 1: branch-free compaction (write always, advance on a hit).
+        Index kept = 0, released = 0;
+        for (Index i = first; i < last; ++i) {
+            const Vec3 xi = x[i];
+            const double ai = radius(i);
+            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+                const Index j = neighbours[k];
+                const Vec3 d = xi - x[j];
+                const Vec3 rij(periodicImage(d.x(), Lx, halfLx), periodicImage(d.y(), Ly, halfLy),
+                               d.z());
+                const double r2 = rij.squaredNorm();
+                const double contactDistance = ai + radius(j);
+                const double reach = longRange ? laws.cutoffFactor * contactDistance : contactDistance;
+                near[kept] = {rij, r2, i, k};
+                kept += r2 < reach * reach;
+                if constexpr (Cont) {
+                    const Vec3& h = history[k];
+                    opened[released] = k;
+                    released += (r2 >= contactDistance * contactDistance)
+                                & ((h.x() != 0.0) | (h.y() != 0.0) | (h.z() != 0.0));
+                }
+            }
+        }
+        // Contact open: the tangential spring is released (written only if
+        // set, so open pairs leave their cache lines clean).
+        for (Index c = 0; c < released; ++c) history[opened[c]].setZero();
+
+        // Pass 2: the laws on the kept pairs.
         for (Index c = 0; c < kept; ++c) {
             const Vec3& rij = near[c].rij;
             const double r2 = near[c].r2;
+            const Index i = near[c].i;
             const Index k = near[c].k;
             const Index j = neighbours[k];
-            const double aj = radius(j);
+            const double ai = radius(i), aj = radius(j);
             const double contactDistance = ai + aj;
             Vec3 f = Vec3::Zero();
-            if constexpr (longRange) {
+            if constexpr (VdW || DL) {
                 const double r = std::sqrt(r2);
                 double radial = 0.0;
                 if constexpr (VdW) radial += laws.vanDerWaals->radialForce(r, ai, aj);
                 if constexpr (DL) radial += laws.doubleLayer->radialForce(r, ai, aj);
                 f += (radial / r) * rij;
-                if constexpr (Dip)
-                    f += laws.dipole->forceAligned(rij, (*laws.moment)[i], (*laws.moment)[j],
-                                                   laws.momentDirection);
             }
+            if constexpr (Dip)
+                f += laws.dipole->forceAligned(rij, (*laws.moment)[i], (*laws.moment)[j],
+                                               laws.momentDirection);
             if constexpr (Cont) {
                 if (!longRange || r2 < contactDistance * contactDistance) {
                     const double r = std::sqrt(r2);
@@ -159,10 +174,9 @@ double accumulatePairForces(Particles& p, const Domain& domain, NeighbourList& l
                     maxOverlapRatio = std::max(maxOverlapRatio, overlapRatio);
                 }
             }
-            fi += f;
+            force[i] += f;
             force[j] -= f;
         }
-        force[i] += fi;
     }
     return maxOverlapRatio;
 }

@@ -69,6 +69,10 @@ struct SceneSettings {
     NeighbourSettings neighbours;
     // Liquid velocity used by the force audit to weigh drag [m/s].
     double auditLiquidSpeed = 0.0;
+    // Threads of the pair loop (OpenMP builds; 1: serial). Results depend on
+    // the count only through the order of the force sums (round-off), and
+    // are reproducible for a fixed count.
+    int threads = 1;
 };
 
 } // namespace magDEM

@@ -8,13 +8,19 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace magDEM {
 
 namespace {
 
-using PairKernel = double (*)(Particles&, const Domain&, NeighbourList&, const PairLaws&, double);
+using PairKernel = double (*)(const Particles&, Vec3*, Index, Index, const Domain&, NeighbourList&,
+                              const PairLaws&, double);
 
 template <unsigned Mask>
 constexpr PairKernel kernelFor()
@@ -58,6 +64,9 @@ namespace {
 SceneSettings resolvedSettings(const SceneSettings& settings, const Particles& particles)
 {
     if (particles.size() == 0) throw std::invalid_argument("magDEM: the scene has no particles");
+    if (settings.threads < 1 || (settings.threads > 1 && !Simulation::threadsSupported()))
+        throw std::invalid_argument("magDEM: threads = " + std::to_string(settings.threads)
+                                    + " is not possible; use 1, or more with a build with OpenMP");
     SceneSettings resolved = settings;
     resolved.magnetisation.langevin.solidDensity = settings.solidDensity;
     resolved.contact.forceScale = resolveForceScale(resolved, meanDiameter(particles));
@@ -126,6 +135,15 @@ Simulation::Simulation(const SceneSettings& settings, Particles particles)
 
 Simulation::~Simulation() = default;
 
+bool Simulation::threadsSupported()
+{
+#ifdef _OPENMP
+    return true;
+#else
+    return false;
+#endif
+}
+
 double Simulation::mobilityTimeStep() const
 {
     // (S15): dt = K 3 pi eta d delta* / F_max with the smallest diameter.
@@ -180,7 +198,11 @@ void Simulation::setDragCoefficients(const std::vector<double>& beta)
     drag_.coefficient = beta;
 }
 
-void Simulation::setLiquidSurface(double z) { settings_.domain.hi.z() = z; }
+void Simulation::setLiquidSurface(double z, double velocity)
+{
+    settings_.domain.hi.z() = z;
+    surfaceVelocity_ = velocity;
+}
 
 void Simulation::refreshSlowCadence()
 {
@@ -201,6 +223,7 @@ void Simulation::step()
 {
     const double dt = timeStep_;
     integrator_->beginStep(particles_, drag_, dt);
+    settings_.domain.hi.z() += surfaceVelocity_ * dt;
     wrapPositions();
     ++steps_;
     if (steps_ % settings_.integration.slowInterval == 0)
@@ -249,39 +272,78 @@ void Simulation::addPairForces()
     const PairLaws laws{&vanDerWaals_, &doubleLayer_, &dipole_, &contact_, &moment_,
                         settings_.field.direction, cutoffFactor_,
                         settings_.contact.allowedOverlapFraction, uniformPair_.get()};
-    maxOverlapRatio_ = pairKernels[mask](particles_, settings_.domain, *neighbours_, laws, timeStep_);
+    const PairKernel kernel = pairKernels[mask];
+    const Index n = particles_.size();
+    const int threads = std::max(1, std::min<int>(settings_.threads, n));
+    if (threads == 1) {
+        maxOverlapRatio_ = kernel(particles_, particles_.force.data(), 0, n, settings_.domain,
+                                  *neighbours_, laws, timeStep_);
+        return;
+    }
+#ifdef _OPENMP
+    // Thread t takes a contiguous range of rows holding about 1/threads of
+    // the list entries and writes its forces to its own array (thread 0: the
+    // particles' own); the arrays are then summed in thread order, so the
+    // result is the same on every run with this thread count.
+    const auto& offsets = neighbours_->offsets();
+    std::vector<Index> rows(threads + 1, n);
+    rows[0] = 0;
+    for (int t = 1; t < threads; ++t) {
+        const Index entries = static_cast<Index>(std::int64_t(offsets[n]) * t / threads);
+        rows[t] = static_cast<Index>(std::lower_bound(offsets.begin(), offsets.end(), entries)
+                                     - offsets.begin());
+    }
+    threadForce_.resize(std::size_t(threads - 1) * n);
+    double worst = 0.0;
+#pragma omp parallel num_threads(threads) reduction(max : worst)
+    {
+        const int t = omp_get_thread_num();
+        Vec3* const target = t == 0 ? particles_.force.data() : threadForce_.data() + std::size_t(t - 1) * n;
+        if (t > 0) std::fill(target, target + n, Vec3::Zero());
+        worst = kernel(particles_, target, rows[t], rows[t + 1], settings_.domain, *neighbours_,
+                       laws, timeStep_);
+#pragma omp barrier
+#pragma omp for schedule(static)
+        for (Index i = 0; i < n; ++i)
+            for (int s = 1; s < threads; ++s) particles_.force[i] += threadForce_[std::size_t(s - 1) * n + i];
+    }
+    maxOverlapRatio_ = worst;
+#endif
+}
+
+Vec3 Simulation::wallForceOn(Index i, Vec3& filterHistory) const
+{
+    const Domain& box = settings_.domain;
+    const UniformPair* uniform = uniformPair_.get();
+    const double a = 0.5 * particles_.diameter[i];
+    const Vec3& x = particles_.position[i];
+    const Vec3& v = particles_.velocity[i];
+    Vec3 f = Vec3::Zero();
+    if (settings_.walls.filterMedium) {
+        const double overlap = a - (x.z() - box.lo.z());
+        if (overlap > 0.0) {
+            const auto c = uniform ? uniform->wall : contact_.wallCoefficients(a, particles_.mass[i]);
+            f += contact_.wallForce(c, Vec3::UnitZ(), overlap, v, filterHistory, timeStep_, true);
+        } else {
+            filterHistory.setZero();
+        }
+    }
+    if (settings_.walls.liquidSurface) {
+        const double overlap = a - (box.hi.z() - x.z());
+        if (overlap > 0.0) {
+            const auto c = uniform ? uniform->surface : surfaceContact_.wallCoefficients(a, particles_.mass[i]);
+            Vec3 noHistory = Vec3::Zero(); // frictionless: no tangential spring
+            const Vec3 vRel = v - surfaceVelocity_ * Vec3::UnitZ(); // the surface moves
+            f += surfaceContact_.wallForce(c, -Vec3::UnitZ(), overlap, vRel, noHistory, timeStep_, false);
+        }
+    }
+    return f;
 }
 
 void Simulation::addWallForces()
 {
-    const Domain& box = settings_.domain;
     const Index n = particles_.size();
-    const UniformPair* uniform = uniformPair_.get();
-    for (Index i = 0; i < n; ++i) {
-        const double a = 0.5 * particles_.diameter[i];
-        const Vec3& x = particles_.position[i];
-        const Vec3& v = particles_.velocity[i];
-        if (settings_.walls.filterMedium) {
-            const double overlap = a - (x.z() - box.lo.z());
-            if (overlap > 0.0) {
-                const auto c = uniform ? uniform->wall : contact_.wallCoefficients(a, particles_.mass[i]);
-                particles_.force[i] += contact_.wallForce(c, Vec3::UnitZ(), overlap, v,
-                                                          wallHistory_[i], timeStep_, true);
-            } else {
-                wallHistory_[i].setZero();
-            }
-        }
-        if (settings_.walls.liquidSurface) {
-            const double overlap = a - (box.hi.z() - x.z());
-            if (overlap > 0.0) {
-                const auto c = uniform ? uniform->surface
-                                       : surfaceContact_.wallCoefficients(a, particles_.mass[i]);
-                Vec3 noHistory = Vec3::Zero(); // frictionless: no tangential spring
-                particles_.force[i] += surfaceContact_.wallForce(c, -Vec3::UnitZ(), overlap, v,
-                                                                 noHistory, timeStep_, false);
-            }
-        }
-    }
+    for (Index i = 0; i < n; ++i) particles_.force[i] += wallForceOn(i, wallHistory_[i]);
 }
 
 Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
@@ -296,7 +358,9 @@ Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
     b.magneticGradient = settings_.models.magneticGradient ? gradient.force(d, magnetisation_) : Vec3::Zero();
     b.drag = drag_.active() ? Vec3(drag_.coefficient[i] * (drag_.liquidVelocity[i] - p.velocity[i]))
                             : Vec3::Zero();
-    b.vanDerWaals = b.doubleLayer = b.dipole = b.contact = b.walls = Vec3::Zero();
+    b.vanDerWaals = b.doubleLayer = b.dipole = b.contact = Vec3::Zero();
+    Vec3 history = wallHistory_[i];
+    b.walls = settings_.models.contact ? wallForceOn(i, history) : Vec3::Zero();
     const double ai = 0.5 * d;
     for (Index j = 0; j < p.size(); ++j) {
         if (j == i) continue;
@@ -361,7 +425,7 @@ void Simulation::reportInstability(Index i, const std::string& what) const
     const std::pair<const char*, Vec3> parts[] = {
         {"gravity", b.gravity}, {"magneticGradient", b.magneticGradient}, {"drag", b.drag},
         {"vanDerWaals", b.vanDerWaals}, {"doubleLayer", b.doubleLayer}, {"dipole", b.dipole},
-        {"contact", b.contact}};
+        {"contact", b.contact}, {"walls", b.walls}};
     const char* largest = "none";
     double largestNorm = -1.0;
     for (const auto& [name, f] : parts) {

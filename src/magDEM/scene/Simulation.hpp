@@ -44,8 +44,9 @@ public:
     void setLiquidVelocity(const std::vector<Vec3>& perParticle);
     // Drag coefficients beta_i [kg/s] (default: Stokes, 3 pi eta d_i).
     void setDragCoefficients(const std::vector<double>& beta);
-    // Move the liquid surface wall to height z [m].
-    void setLiquidSurface(double z);
+    // Put the liquid surface wall at height z [m], moving with the given
+    // velocity [m/s] (negative: descending) during the following steps.
+    void setLiquidSurface(double z, double velocity = 0.0);
     // Change the external field; magnetisation and moments follow.
     void setField(const MagneticField& field);
 
@@ -59,6 +60,8 @@ public:
     double massMagnetisation() const { return magnetisation_; } // M(B) [A m^2/kg]
     double pairCutoff() const { return cutoffDistance_; }        // [m], largest pair
     const LinearDrag& drag() const { return drag_; }
+    // Whether SceneSettings::threads > 1 is possible (magDEM built with OpenMP).
+    static bool threadsSupported();
 
     // Total force model by model on particle i at the current state
     // (diagnosis and audits; not used in the time loop).
@@ -71,6 +74,8 @@ private:
     void computeForces();
     void addPairForces();
     void addWallForces();
+    // Filter medium and liquid surface on particle i; updates its history.
+    Vec3 wallForceOn(Index i, Vec3& filterHistory) const;
     void wrapPositions();
     void refreshSlowCadence();
     void updateMagnetisation();
@@ -97,11 +102,13 @@ private:
     std::vector<Vec3> externalForce_;   // gravity + magnetic gradient, per particle
     std::vector<double> moment_;        // dipole moment magnitude [A m^2]
     std::vector<Vec3> wallHistory_;     // tangential spring at the filter medium
+    std::vector<Vec3> threadForce_;     // pair forces of threads 1, 2, ... (threads > 1)
 
     double magnetisation_ = 0.0;
     double cutoffFactor_ = 0.0;   // pair cut-off / (a_i + a_j)
     double cutoffDistance_ = 0.0;
     double timeStep_ = 0.0;
+    double surfaceVelocity_ = 0.0; // of the liquid surface wall [m/s]
     double time_ = 0.0;
     long steps_ = 0;
     double maxOverlapRatio_ = 0.0; // largest overlap / allowed overlap of the last evaluation

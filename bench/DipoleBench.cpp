@@ -1,0 +1,79 @@
+// magDEM benchmark: point dipoles of fixed orientation, the scene of LAMMPS's
+// in.dipole (/work/shared/peers/lammps/in.dipole, lammps_dipole.sh).
+//
+// Same as the peer: N spheres at volume fraction 0.1 in a cube of edge
+// (N pi/6/0.1)^(1/3) d, dipole moments all along +z (never rotated), the
+// dipole force cut at 3 d centre to centre, a neighbour skin of 0.3 d,
+// --equilibrate untimed steps, then --steps timed steps.
+// Different from the peer, in magDEM's own terms:
+//   - the beads of the reference scene (d = 5 um, rho_s = 1400 kg/m^3) in
+//     water at B = 0.05 T (Langevin M(B), M_eff = 0.39 M), dt = 1e-6 s;
+//   - the short-range repulsion is magDEM's contact (forceScale mode, the
+//     reference defaults), not a WCA potential; the LAMMPS Langevin
+//     thermostat's friction is the Stokes drag (liquid at rest), and there is
+//     no thermal noise (magDEM has no Brownian force);
+//   - z is bounded by the two walls of a magDEM scene (filter medium below,
+//     liquid surface above), x and y are periodic (LAMMPS: periodic in z too);
+//   - no gravity, no field gradient, no van der Waals or double layer.
+// Start: random sequential insertion (no overlap), so no push-off is needed.
+//
+//   magDEMBenchDipole [--n 10000] [--steps 2000] [--equilibrate 1000] [--reps 3] [--seed 1]
+//       [--threads 1]
+#include "BenchSupport.hpp"
+
+#include "magDEM/scene/Insertion.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+using namespace magDEM;
+
+int main(int argc, char** argv)
+{
+    const bench::Options opt(argc, argv);
+    const long n = opt.integer("n", 10000);
+    const long steps = opt.integer("steps", 2000);
+    const long equilibrate = opt.integer("equilibrate", 1000);
+    const int reps = static_cast<int>(opt.integer("reps", 3));
+    const std::uint64_t seed = static_cast<std::uint64_t>(opt.integer("seed", 1));
+    const int threads = static_cast<int>(opt.integer("threads", 1));
+
+    SceneSettings s; // the reference scene, then:
+    const double d = 5e-6, fraction = 0.1;
+    const double edge = std::cbrt(n * constants::pi / 6.0 / fraction) * d;
+    s.domain.lo = Vec3::Zero();
+    s.domain.hi = Vec3(edge, edge, edge);
+    s.models.gravity = s.models.magneticGradient = false;
+    s.models.vanDerWaals = s.models.doubleLayer = false;
+    s.models.drag = s.models.dipole = s.models.contact = true;
+    s.field.fluxDensity = 0.05;
+    s.field.gradient = 0.0;
+    s.integration.timeStep = 1e-6;
+    s.neighbours.cutoffDiameters = 3.0;
+    s.neighbours.skinDiameters = 0.3;
+    s.threads = threads;
+
+    InsertionSettings insert;
+    insert.diameter = d;
+    insert.solidDensity = s.solidDensity;
+    insert.count = n;
+    insert.seed = seed;
+    const Particles start = insertRandom(s.domain, insert);
+    std::cout << "# magDEM dipole benchmark: N = " << n << ", box edge " << edge / d
+              << " d, volume fraction " << fraction << ", threads " << threads << "\n";
+
+    for (int rep = 1; rep <= reps; ++rep) {
+        Simulation sim(s, start);
+        for (long k = 0; k < equilibrate; ++k) sim.step();
+        const long builds = sim.neighbourList().rebuildCount();
+        bench::printResult("dipole", n, threads, steps, rep, bench::timeSteps(sim, steps));
+        if (rep == 1) {
+            bench::printListStatistics("dipole", sim);
+            std::cout << "# dipole: " << sim.neighbourList().rebuildCount() - builds
+                      << " list builds in the timed steps (slowInterval "
+                      << s.integration.slowInterval << ")\n";
+        }
+    }
+    return 0;
+}
