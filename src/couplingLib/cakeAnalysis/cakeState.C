@@ -64,7 +64,21 @@ Foam::cakeState Foam::analyseCake(const magDEMCloud& cloud, const dictionary& di
     state.height = cake.geometry.height;
     state.porosity = cake.geometry.porosity;
     state.tortuosity = cake.geometry.tortuosity;
-    state.specificResistance = cake.specificResistance;
     state.layerHeight = cloud.voxels().grid().edge.z();
+    const magDEM::CakeSettings settings = readCakeSettings(dict);
+    if (cake.sauterDiameter > 0)
+    {
+        for (const double eps : cake.geometry.layerPorosity)
+        {
+            if (eps < 1)
+            {
+                state.resistance += state.layerHeight*magDEM::specificCakeResistance
+                (
+                    eps, cake.sauterDiameter, state.tortuosity, settings.kozenyConstant
+                );
+            }
+        }
+    }
+    state.specificResistance = state.height > 0 ? state.resistance/state.height : 0;
     return state;
 }

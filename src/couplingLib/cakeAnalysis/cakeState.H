@@ -30,7 +30,8 @@ struct cakeState
     scalar height = 0;             // h_c [m]
     scalar porosity = 1;           // eps_c
     scalar tortuosity = 1;         // tau (path rule)
-    scalar specificResistance = 0; // r_c [1/m^2]
+    scalar specificResistance = 0; // r_c [1/m^2], mean over the cake: resistance/height
+    scalar resistance = 0;         // R_c [1/m], layers in series (C-R below)
     scalar layerHeight = 0;        // edge of a voxel layer [m]
 };
 
@@ -52,7 +53,11 @@ public:
 //- Settings of the analysis from cakeAnalysisProps
 magDEM::CakeSettings readCakeSettings(const dictionary& dict);
 
-//- Cake height, porosity, tortuosity and resistance of the cloud
+//- Cake height, porosity, tortuosity and resistance of the cloud. The
+//  resistance adds the Kozeny-Carman resistances of the voxel layers in
+//  series, R_c = sum_k l_z r_c(eps_k, tau, d_32) over the layers holding
+//  solid (doc/theory/cakeAnalysis.md): for a homogeneous cake it is h_c r_c
+//  of (S16), and it grows smoothly while a layer fills, where h_c r_c jumps.
 cakeState analyseCake(const magDEMCloud& cloud, const dictionary& dict);
 
 } // End namespace Foam

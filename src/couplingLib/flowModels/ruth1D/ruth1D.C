@@ -86,9 +86,8 @@ Foam::scalar Foam::flowModels::ruth1D::characteristicSpeed() const
 void Foam::flowModels::ruth1D::analyse(const magDEMCloud& cloud)
 {
     cake_ = analyseCake(cloud, analysisDict_);
-    // (S16)-(S17)
-    velocity_ = pressureDifference_
-        /(viscosity_*(mediumResistance_ + cake_.height*cake_.specificResistance));
+    // (S16)-(S17), the cake's layers in series
+    velocity_ = pressureDifference_/(viscosity_*(mediumResistance_ + cake_.resistance));
     lastAnalysisTime_ = mesh_.time().value();
 }
 

@@ -9,7 +9,8 @@ Description
         v = dp / (eta (R_m + h_c r_c)),   r_c = 36 k0 tau^2 (1-eps)^2 / (d^2 eps^3)
 
     h_c, eps and tau come from the cake analysis of the particles on the
-    case mesh, refreshed every analysisInterval. Every particle feels Stokes
+    case mesh, refreshed every analysisInterval; h_c r_c is evaluated as the
+    voxel layers' Kozeny-Carman resistances in series (cakeState.H). Every particle feels Stokes
     drag against the liquid velocity (0 0 -v). The liquid surface of the
     batch (Nutsche) filter descends with the filtrate, dz_s/dt = -v; the run
     ends when the surface reaches the cake. The filtrate volume
