@@ -1,0 +1,23 @@
+# A short ruth1D run of a 120 um column: a cake forms at B = 0, its porosity
+# is physical, the filtrate velocity is the Ruth law (S16) of the cake in the
+# table, and the filtrate volume is the integral of v A dt.
+shortCase ruth1D/classicalFiltration 0.05
+setEntry system/controlDict writeInterval 0.001
+magFiltFoam > log.magFiltFoam 2>&1
+table=postProcessing/ruth1D/0/filtration.dat
+check "run ends when the liquid is gone" logHas log.magFiltFoam 'The flow model has finished'
+check "filtration table written" test -s $table
+check "cake forms" awk '!/^#/ { h = $5 } END { exit !(h > 0) }' $table
+# random close packing eps = 0.36 is the densest random bed; the cohesive
+# (van der Waals) beads of the scene may pack looser, up to the threshold 0.75
+check "cake porosity between random close packing and the cake threshold" \
+    awk '!/^#/ { e = $6 } END { exit !(e > 0.36 && e < 0.75) }' $table
+# (S16): v = dp / (eta (R_m + h_c r_c)) with the row's h_c and r_c (10 digits)
+check "filtrate velocity is the Ruth law of the tabulated cake" awk '!/^#/ {
+    v = 60000 / (1e-3 * (1e9 + $5 * $8)); if (v - $2 > 1e-8 * v || $2 - v > 1e-8 * v) bad = 1 }
+    END { exit bad }' $table
+# V(t) = sum of v A dt, A = (40 um)^2, dt = 1e-4 s
+check "filtrate volume is the integral of v A dt" awk '!/^#/ { V += $2 * 1.6e-9 * 1e-4;
+    if (V - $3 > 1e-8 * V || $3 - V > 1e-8 * V) bad = 1 } END { exit bad }' $table
+check "the liquid surface descends by V / A" awk '!/^#/ { z = 1.2e-4 - $3 / 1.6e-9;
+    if (z - $4 > 1e-12 || $4 - z > 1e-12) bad = 1 } END { exit bad }' $table
