@@ -54,18 +54,18 @@ magDEM::CakeSettings Foam::readCakeSettings(const dictionary& dict)
 }
 
 
-Foam::cakeState Foam::analyseCake(const magDEMCloud& cloud, const dictionary& dict)
+Foam::cakeState Foam::cakeStateOf
+(
+    const magDEM::CakeProperties& cake,
+    const magDEM::VoxelGrid& grid,
+    const magDEM::CakeSettings& settings
+)
 {
-    const magDEM::CakeProperties cake = magDEM::analyseCake
-    (
-        cloud.simulation().particles(), cloud.voxels().grid(), readCakeSettings(dict)
-    );
     cakeState state;
     state.height = cake.geometry.height;
     state.porosity = cake.geometry.porosity;
     state.tortuosity = cake.geometry.tortuosity;
-    state.layerHeight = cloud.voxels().grid().edge.z();
-    const magDEM::CakeSettings settings = readCakeSettings(dict);
+    state.layerHeight = grid.edge.z();
     if (cake.sauterDiameter > 0)
     {
         for (const double eps : cake.geometry.layerPorosity)
@@ -81,4 +81,15 @@ Foam::cakeState Foam::analyseCake(const magDEMCloud& cloud, const dictionary& di
     }
     state.specificResistance = state.height > 0 ? state.resistance/state.height : 0;
     return state;
+}
+
+
+Foam::cakeState Foam::analyseCake(const magDEMCloud& cloud, const dictionary& dict)
+{
+    const magDEM::CakeSettings settings = readCakeSettings(dict);
+    const magDEM::VoxelGrid& grid = cloud.voxels().grid();
+    return cakeStateOf
+    (
+        magDEM::analyseCake(cloud.simulation().particles(), grid, settings), grid, settings
+    );
 }

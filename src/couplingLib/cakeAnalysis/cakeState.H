@@ -60,6 +60,14 @@ magDEM::CakeSettings readCakeSettings(const dictionary& dict);
 //  of (S16), and it grows smoothly while a layer fills, where h_c r_c jumps.
 cakeState analyseCake(const magDEMCloud& cloud, const dictionary& dict);
 
+//- The same from an analysis already made
+cakeState cakeStateOf
+(
+    const magDEM::CakeProperties& cake,
+    const magDEM::VoxelGrid& grid,
+    const magDEM::CakeSettings& settings
+);
+
 } // End namespace Foam
 
 #endif

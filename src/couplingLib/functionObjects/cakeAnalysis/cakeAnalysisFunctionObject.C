@@ -1,0 +1,187 @@
+#include "cakeAnalysisFunctionObject.H"
+#include "cakeState.H"
+#include "magDEMCloud.H"
+#include "readMagDEMSettings.H"
+#include "dictionaryChecks.H"
+#include "addToRunTimeSelectionTable.H"
+
+#include "magDEM/analysis/SphereBoxOverlap.hpp"
+#include "magDEM/analysis/Structuring.hpp"
+#include "magDEM/io/ParticleState.hpp"
+#include "magDEM/magnetisation/MagnetisationFactory.hpp"
+
+namespace Foam
+{
+namespace functionObjects
+{
+    defineTypeNameAndDebug(cakeAnalysis, 0);
+    addToRunTimeSelectionTable(functionObject, cakeAnalysis, dictionary);
+}
+}
+
+namespace
+{
+
+// Filtrate velocity of a written time (ruth1D), 0 when there is none.
+Foam::scalar writtenFiltrateVelocity(const Foam::fvMesh& mesh)
+{
+    using namespace Foam;
+    IOobject io
+    (
+        "ruth1D", mesh.time().timeName(), "uniform", mesh.time(),
+        IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+    );
+    if (!io.typeHeaderOk<IOdictionary>(true)) return 0;
+    return IOdictionary(io).getOrDefault<scalar>("filtrateVelocity", 0);
+}
+
+} // End anonymous namespace
+
+
+Foam::functionObjects::cakeAnalysis::cakeAnalysis
+(
+    const word& name,
+    const Time& runTime,
+    const dictionary& dict
+)
+:
+    fvMeshFunctionObject(name, runTime, dict),
+    porosity_
+    (
+        IOobject("porosity", runTime.timeName(), mesh_, IOobject::NO_READ, IOobject::NO_WRITE),
+        mesh_,
+        dimensionedScalar("porosity", dimless, 1.0),
+        "zeroGradient"
+    )
+{
+    IOdictionary properties
+    (
+        IOobject("magDEMProperties", runTime.constant(), mesh_, IOobject::MUST_READ)
+    );
+    scene_ = magDEMInput::readSceneSettings(properties, mesh_);
+    voxels_ = std::make_unique<meshVoxels>(mesh_, scene_.domain);
+    read(dict);
+    openTables();
+}
+
+
+Foam::functionObjects::cakeAnalysis::~cakeAnalysis() = default;
+
+
+bool Foam::functionObjects::cakeAnalysis::read(const dictionary& dict)
+{
+    fvMeshFunctionObject::read(dict);
+    cakeSettings_ = readCakeSettings(dict);
+    agglomerateSettings_.gapFraction = magDEMInput::checkedScalar
+    (
+        dict, "agglomerateGap", 0, 10, agglomerateSettings_.gapFraction
+    );
+    return true;
+}
+
+
+void Foam::functionObjects::cakeAnalysis::openTables()
+{
+    const fileName dir(time_.path()/"postProcessing"/name()/time_.timeName());
+    mkDir(dir);
+    cakeTable_.reset(new OFstream(dir/"cake.dat"));
+    cakeTable_()
+        << "# time_s cakeHeight_m porosity tortuosity specificResistance_per_m2"
+        << " resistance_per_m liquidSpeed_m_per_s E_S agglomerates"
+        << " meanAgglomerateSize particleMeanAgglomerateSize largestAgglomerate" << nl;
+    profileTable_.reset(new OFstream(dir/"porosityProfile.dat"));
+    profileTable_() << "# time_s z_m porosity" << nl;
+    sizeTable_.reset(new OFstream(dir/"agglomerateSizes.dat"));
+    sizeTable_() << "# time_s particlesPerAgglomerate agglomerates" << nl;
+    for (OFstream* os : {&cakeTable_(), &profileTable_(), &sizeTable_()}) os->precision(10);
+}
+
+
+bool Foam::functionObjects::cakeAnalysis::execute()
+{
+    // the particles of the run, or of the written time (postProcess)
+    const magDEMCloud* cloud = mesh_.findObject<magDEMCloud>("magDEMCloud");
+    magDEM::Particles written;
+    scalar liquidSpeed = 0;
+    scalar magnetisation = 0;
+    if (cloud)
+    {
+        liquidSpeed = cloud->liquidSpeed();
+        magnetisation = cloud->simulation().massMagnetisation();
+    }
+    else
+    {
+        const fileName state(magDEMCloud::stateFile(time_, time_.timeName()));
+        if (!isFile(state))
+        {
+            WarningInFunction << "No particles at time " << time_.timeName()
+                << " (no " << state << "): skipped" << endl;
+            return false;
+        }
+        written = magDEM::readParticleState(state, scene_.solidDensity);
+        liquidSpeed = writtenFiltrateVelocity(mesh_);
+        magnetisation = magDEM::makeMagnetisationLaw(scene_.magnetisationLaw, scene_.magnetisation)
+            ->massMagnetisation(scene_.field.fluxDensity);
+    }
+    const magDEM::Particles& particles = cloud ? cloud->simulation().particles() : written;
+    const magDEM::VoxelGrid& grid = voxels_->grid();
+
+    const std::vector<double> eps = magDEM::porosityPerCell(particles, grid);
+    forAll(voxels_->meshCellOfVoxel(), v)
+    {
+        porosity_[voxels_->meshCellOfVoxel()[v]] = eps[v];
+    }
+    porosity_.correctBoundaryConditions();
+
+    const magDEM::CakeProperties cake = magDEM::analyseCake(particles, eps, grid, cakeSettings_);
+    const cakeState state = cakeStateOf(cake, grid, cakeSettings_);
+    const magDEM::Agglomerates groups =
+        magDEM::findAgglomerates(particles, scene_.domain, agglomerateSettings_);
+    double meanDiameter = 0;
+    for (double d : particles.diameter) meanDiameter += d;
+    meanDiameter /= particles.size();
+    // (S19); without magnetisation no dipole energy: E_S is infinite
+    const scalar structuring = magnetisation > 0
+      ? magDEM::structuringParameter
+        (
+            scene_.viscosity, liquidSpeed, scene_.solidDensity, magnetisation, meanDiameter
+        )
+      : std::numeric_limits<scalar>::infinity();
+
+    const scalar t = time_.value();
+    cakeTable_()
+        << t << ' ' << state.height << ' ' << state.porosity << ' ' << state.tortuosity << ' '
+        << state.specificResistance << ' ' << state.resistance << ' ' << liquidSpeed << ' '
+        << structuring << ' ' << groups.count << ' ' << groups.numberMeanSize << ' '
+        << groups.particleMeanSize << ' ' << groups.largest << endl;
+    forAll(cake.geometry.layerPorosity, k)
+    {
+        profileTable_()
+            << t << ' ' << grid.lo.z() + (k + 0.5)*grid.edge.z() << ' '
+            << cake.geometry.layerPorosity[k] << nl;
+    }
+    profileTable_().flush();
+    forAll(groups.histogram, size)
+    {
+        if (groups.histogram[size] > 0)
+        {
+            sizeTable_() << t << ' ' << size << ' ' << groups.histogram[size] << nl;
+        }
+    }
+    sizeTable_().flush();
+
+    Info<< type() << ' ' << name() << ": h_c = " << state.height << " m, eps = "
+        << state.porosity << ", tau = " << state.tortuosity << ", r_c = "
+        << state.specificResistance << " 1/m^2, E_S = " << structuring
+        << ", agglomerates " << groups.count << " (mean size " << groups.numberMeanSize
+        << ")" << endl;
+    return true;
+}
+
+
+bool Foam::functionObjects::cakeAnalysis::write()
+{
+    porosity_.instance() = time_.timeName();
+    porosity_.write();
+    return true;
+}
