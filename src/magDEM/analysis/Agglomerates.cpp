@@ -139,12 +139,12 @@ Agglomerates findAgglomerates(const Particles& particles, const Domain& domain,
     const Index n = particles.size();
     const double reach = (1.0 + settings.gapFraction) * largestDiameter(particles);
     if (list.particleCount() != n || static_cast<Index>(list.offsets().size()) != n + 1
-        || list.cutoff() < reach) {
+        || list.cutoff() < reach || list.needsRebuild(particles)) {
         std::ostringstream msg;
         msg << "magDEM::findAgglomerates: the neighbour list (" << list.particleCount()
-            << " particles, cut-off " << list.cutoff() << " m) must be built on these " << n
-            << " particles with a cut-off of at least (1 + gapFraction) d_max = " << reach
-            << " m";
+            << " particles, cut-off " << list.cutoff() << " m) must be up to date for these "
+            << n << " particles and have a cut-off of at least (1 + gapFraction) d_max = "
+            << reach << " m";
         throw std::invalid_argument(msg.str());
     }
     UnionFind sets(n);

@@ -65,8 +65,8 @@ Agglomerates findAgglomerates(const Particles& particles, const Domain& domain,
                               const AgglomerateSettings& settings = {});
 
 // Agglomerates from the pairs of a neighbour list built on these particles.
-// Throws std::invalid_argument if its particle count differs or its cut-off
-// is below (1 + f) d_max.
+// Throws std::invalid_argument if its particle count differs, it needs a
+// rebuild (NeighbourList::needsRebuild) or its cut-off is below (1 + f) d_max.
 Agglomerates findAgglomerates(const Particles& particles, const Domain& domain,
                               const NeighbourList& list, const AgglomerateSettings& settings = {});
 

@@ -33,6 +33,13 @@ constexpr Candidate candidates[9] = {
     {0, -1, Move::faceY},   {0, 1, Move::faceY},   {-1, -1, Move::corner},
     {1, -1, Move::corner},  {-1, 1, Move::corner}, {1, 1, Move::corner}};
 
+// l_z a + l_xz bx + l_yz by + l_xyz c (C9).
+double pathLength(const Vec3& l, double a, double bx, double by, double c)
+{
+    return l.z() * a + std::hypot(l.x(), l.z()) * bx + std::hypot(l.y(), l.z()) * by
+           + std::sqrt(l.x() * l.x() + l.y() * l.y() + l.z() * l.z()) * c;
+}
+
 // Lateral neighbour coordinate; -1 if it lies beyond a bounded side.
 Index neighbourCoordinate(Index i, int d, Index count, bool periodic)
 {
@@ -78,10 +85,6 @@ PorePath tracePorePath(const std::vector<double>& cellPorosity, const VoxelGrid&
             << grid.layers() << " cells";
         throw std::invalid_argument(msg.str());
     }
-    const Vec3& l = grid.edge;
-    const double lengthOf[4] = {l.z(), std::hypot(l.x(), l.z()), std::hypot(l.y(), l.z()),
-                                std::sqrt(l.x() * l.x() + l.y() * l.y() + l.z() * l.z())};
-
     PorePath path;
     Index ix = startX;
     Index iy = startY;
@@ -103,16 +106,17 @@ PorePath tracePorePath(const std::vector<double>& cellPorosity, const VoxelGrid&
         }
         ix = bestX;
         iy = bestY;
-        path.length += lengthOf[static_cast<int>(bestKind)];
         switch (bestKind) {
         case Move::straight: ++path.straight; break;
-        case Move::faceX:
-        case Move::faceY: ++path.faceDiagonal; break;
+        case Move::faceX: ++path.faceDiagonalX; break;
+        case Move::faceY: ++path.faceDiagonalY; break;
         case Move::corner: ++path.cornerDiagonal; break;
         }
     }
     path.endX = ix;
     path.endY = iy;
+    path.length = pathLength(grid.edge, path.straight, path.faceDiagonalX, path.faceDiagonalY,
+                             path.cornerDiagonal);
     return path;
 }
 
@@ -130,17 +134,22 @@ CakeGeometry analyseCakeGeometry(const std::vector<double>& cellPorosity, const 
     for (Index k = 0; k < cake.layers; ++k) sum += cake.layerPorosity[k];
     cake.porosity = sum / cake.layers;
 
-    double lengthSum = 0.0;
     for (Index iy = 0; iy < grid.count[1]; ++iy)
         for (Index ix = 0; ix < grid.count[0]; ++ix) {
             const PorePath path = tracePorePath(cellPorosity, grid, cake.layers, ix, iy);
-            lengthSum += path.length;
             cake.straightMoves += path.straight;
-            cake.faceDiagonalMoves += path.faceDiagonal;
+            cake.faceDiagonalXMoves += path.faceDiagonalX;
+            cake.faceDiagonalYMoves += path.faceDiagonalY;
             cake.cornerDiagonalMoves += path.cornerDiagonal;
         }
-    cake.effectivePathLength = lengthSum / grid.layerSize();
-    cake.tortuosity = cake.effectivePathLength / cake.height;
+    // Total length over N paths of n_c moves each: straight paths only give
+    // l_z (N n_c) / (l_z (N n_c)) = 1 exactly.
+    const double paths = grid.layerSize();
+    const double totalLength =
+        pathLength(grid.edge, double(cake.straightMoves), double(cake.faceDiagonalXMoves),
+                   double(cake.faceDiagonalYMoves), double(cake.cornerDiagonalMoves));
+    cake.effectivePathLength = totalLength / paths;
+    cake.tortuosity = totalLength / (grid.edge.z() * (paths * cake.layers));
     return cake;
 }
 

@@ -28,8 +28,9 @@
 //         corner sqrt(l_x^2 + l_y^2 + l_z^2)    (cubic cells: l, sqrt2 l, sqrt3 l)
 //
 //     h_eff = mean path length over the n_x n_y paths; tau = h_eff / h_c
-//     (S18) (C10). A straight path has length h_c. Without cake: h_c = 0,
-//     eps_c = 1, h_eff = 0, tau = 1.
+//     (S18) (C10), both from the move counts summed over the paths, so that
+//     a cake of straight paths only has tau = 1 exactly. Without cake:
+//     h_c = 0, eps_c = 1, h_eff = 0, tau = 1.
 //
 //     Kozeny-Carman (S17) and Ruth (S16), (C11)-(C13):
 //
@@ -62,14 +63,18 @@ struct CakeSettings {
     double kozenyConstant = 2.5;     // k_0 of (S17)
 };
 
-// One pore path (C9).
+// One pore path (C9): a straight, b = bx + by face-diagonal and c
+// corner-diagonal moves; length l_z a + l_xz bx + l_yz by + l_xyz c.
 struct PorePath {
-    Index straight = 0;       // a: straight moves
-    Index faceDiagonal = 0;   // b: face-diagonal moves
-    Index cornerDiagonal = 0; // c: corner-diagonal moves
+    Index straight = 0;       // a
+    Index faceDiagonalX = 0;  // bx: in the x-z plane
+    Index faceDiagonalY = 0;  // by: in the y-z plane
+    Index cornerDiagonal = 0; // c
     double length = 0.0;      // m
     Index endX = 0;           // column of the cell reached in layer 0
     Index endY = 0;
+
+    Index faceDiagonal() const { return faceDiagonalX + faceDiagonalY; } // b
 };
 
 struct CakeGeometry {
@@ -81,7 +86,8 @@ struct CakeGeometry {
     double tortuosity = 1.0;           // tau = h_eff / h_c
     // Moves of each kind summed over all n_x n_y paths.
     std::int64_t straightMoves = 0;
-    std::int64_t faceDiagonalMoves = 0;
+    std::int64_t faceDiagonalXMoves = 0;
+    std::int64_t faceDiagonalYMoves = 0;
     std::int64_t cornerDiagonalMoves = 0;
 };
 

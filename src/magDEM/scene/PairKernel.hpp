@@ -77,12 +77,14 @@ double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRo
 {
     constexpr bool longRange = VdW || DL || Dip;
     constexpr Index blockRows = 64;
+    constexpr Index prefetchDistance = 16; // list entries
     double maxOverlapRatio = 0.0;
     const Index* const offsets = list.offsets().data();
     const Index* const neighbours = list.neighbours().data();
     Vec3* const history = list.history().data();
     const Vec3* const x = p.position.data();
     const Vec3* const v = p.velocity.data();
+    const Index lastEntry = offsets[lastRow] - 1;
     const Vec3 L = domain.length();
     const double Lx = L.x(), Ly = L.y();
     const double inf = std::numeric_limits<double>::infinity(); // bounded axis: no image
@@ -114,6 +116,8 @@ double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRo
             const double ai = radius(i);
             for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
                 const Index j = neighbours[k];
+                // Large scenes: fetch the position of a later column ahead of use.
+                __builtin_prefetch(&x[neighbours[std::min(k + prefetchDistance, lastEntry)]]);
                 const Vec3 d = xi - x[j];
                 const Vec3 rij(periodicImage(d.x(), Lx, halfLx), periodicImage(d.y(), Ly, halfLy),
                                d.z());

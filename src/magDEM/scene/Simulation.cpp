@@ -284,7 +284,9 @@ void Simulation::addPairForces()
     // Thread t takes a contiguous range of rows holding about 1/threads of
     // the list entries and writes its forces to its own array (thread 0: the
     // particles' own); the arrays are then summed in thread order, so the
-    // result is the same on every run with this thread count.
+    // result is the same on every run with this thread count. In the half
+    // list j > i, so thread t only writes entries >= rows[t]; its array is
+    // cleared as it is summed, ready for the next step.
     const auto& offsets = neighbours_->offsets();
     std::vector<Index> rows(threads + 1, n);
     rows[0] = 0;
@@ -293,19 +295,22 @@ void Simulation::addPairForces()
         rows[t] = static_cast<Index>(std::lower_bound(offsets.begin(), offsets.end(), entries)
                                      - offsets.begin());
     }
-    threadForce_.resize(std::size_t(threads - 1) * n);
+    threadForce_.resize(std::size_t(threads - 1) * n, Vec3::Zero());
+    const auto threadArray = [&](int t) { return threadForce_.data() + std::size_t(t - 1) * n; };
+    Vec3* const force = particles_.force.data();
     double worst = 0.0;
 #pragma omp parallel num_threads(threads) reduction(max : worst)
     {
         const int t = omp_get_thread_num();
-        Vec3* const target = t == 0 ? particles_.force.data() : threadForce_.data() + std::size_t(t - 1) * n;
-        if (t > 0) std::fill(target, target + n, Vec3::Zero());
-        worst = kernel(particles_, target, rows[t], rows[t + 1], settings_.domain, *neighbours_,
-                       laws, timeStep_);
+        worst = kernel(particles_, t == 0 ? force : threadArray(t), rows[t], rows[t + 1],
+                       settings_.domain, *neighbours_, laws, timeStep_);
 #pragma omp barrier
-#pragma omp for schedule(static)
-        for (Index i = 0; i < n; ++i)
-            for (int s = 1; s < threads; ++s) particles_.force[i] += threadForce_[std::size_t(s - 1) * n + i];
+#pragma omp for schedule(static) nowait
+        for (Index i = rows[1]; i < n; ++i)
+            for (int s = 1; s < threads && rows[s] <= i; ++s) {
+                force[i] += threadArray(s)[i];
+                threadArray(s)[i].setZero();
+            }
     }
     maxOverlapRatio_ = worst;
 #endif
