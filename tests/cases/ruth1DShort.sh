@@ -21,3 +21,12 @@ check "filtrate volume is the integral of v A dt" awk '!/^#/ { V += $2 * 1.6e-9 
     if (V - $3 > 1e-8 * V || $3 - V > 1e-8 * V) bad = 1 } END { exit bad }' $table
 check "the liquid surface descends by V / A" awk '!/^#/ { z = 1.2e-4 - $3 / 1.6e-9;
     if (z - $4 > 1e-12 || $4 - z > 1e-12) bad = 1 } END { exit bad }' $table
+
+# The cake analysis of a written time with postProcess equals the analysis
+# made during the run at that time (the state is written to the last bit).
+mv postProcessing/cake cake.run
+postProcess -time 0.001 > log.postProcess 2>&1
+check "postProcess runs the cake analysis" test -f postProcessing/cake/0.001/cake.dat
+check "postProcess row equals the run's" test \
+    "$(awk '$1 == 0.001' cake.run/0/cake.dat)" = "$(awk '$1 == 0.001' postProcessing/cake/0.001/cake.dat)"
+check "porosity field written" grep -q 'internalField   nonuniform' 0.001/porosity

@@ -133,6 +133,10 @@ void Foam::flowModels::ruth1D::write() const
     state.add("liquidSurface", surfaceHeight_);
     state.add("filtrateVolume", filtrateVolume_);
     state.add("filtrateVelocity", velocity_);
+    // all digits: a restart continues from exactly this surface and volume
+    const unsigned precision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(17);
     state.regIOobject::write();
+    IOstream::defaultPrecision(precision);
     table_().flush();
 }
