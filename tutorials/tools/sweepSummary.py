@@ -7,13 +7,21 @@ per flux density, and the plots
                         agglomerate size against B
   filtrationCurves.png  extended Ruth law (S20), t/V against V, scaled up to a
                         filter area and suspension volume (--area, --volume)
+  phaseDiagram.png      structural phase diagram over (v, B): E_S iso-lines
+                        (S19) and the region where the field holds the beads,
+                        with the runs of the sweep marked
 
 Values are those of the last analysis of each run (the cake when the liquid
-is gone). B_crit is the force balance of the magnetic gradient force and the
-Stokes drag at the clean-medium filtrate velocity (doc/theory/cakeAnalysis.md);
-phi_m of (S20) follows from it.
+is gone). A cake "forms during filtration" when it appears before 90 % of the
+filtration time (later, the descending liquid surface only sets down beads
+the field held up). B_crit is reported twice (doc/theory/filtration.md): from
+the simulations, the smallest B of the sweep at which no cake forms during
+filtration; and from the force balance of the magnetic gradient force against
+gravity and the Stokes drag at the clean-medium velocity. phi_m of (S20)
+uses the force-balance value.
 
-Usage: sweepSummary.py RUNS_DIR SUMMARY.csv [--area m2] [--volume m3]
+Usage: sweepSummary.py RUNS_DIR SUMMARY.csv [--gradient-per-tesla 1/m]
+                       [--area m2] [--volume m3]
 """
 import argparse
 import glob
@@ -45,11 +53,21 @@ def langevin(B, saturation, chi0, rho):
     return saturation * (1.0 / math.tanh(x) - 1.0 / x) if x > 1e-6 else saturation * x / 3.0
 
 
-def critical_field(p, speed):
-    """B where rho_s V M(B) 38.2 B = 3 pi eta d v (per volume: rho_s M gradB = 18 eta v / d^2)."""
-    need = 18.0 * p["viscosity"] * speed / p["diameter"] ** 2
-    holds = lambda B: p["solidDensity"] * langevin(B, p["saturation"], p["initialSusceptibility"],
-                                                   p["solidDensity"]) * 38.2 * B >= need
+def magnetisation(p, B):
+    return langevin(B, p["saturation"], p["initialSusceptibility"], p["solidDensity"])
+
+
+def holding_speed(p, B, gradient_per_tesla):
+    """Liquid speed at which the magnetic force balances drag and gravity:
+    rho_s M(B) gradB = 18 eta v / d^2 + (rho_s - rho_l) g (per particle volume)."""
+    lift = p["solidDensity"] * magnetisation(p, B) * gradient_per_tesla * B
+    weight = (p["solidDensity"] - p["liquidDensity"]) * 9.81
+    return max(0.0, (lift - weight) * p["diameter"] ** 2 / (18.0 * p["viscosity"]))
+
+
+def critical_field(p, speed, gradient_per_tesla):
+    """Smallest B whose holding speed reaches the liquid speed (inf above 100 T)."""
+    holds = lambda B: holding_speed(p, B, gradient_per_tesla) >= speed
     if not holds(100.0):
         return math.inf
     lo, hi = 0.0, 100.0
@@ -57,6 +75,11 @@ def critical_field(p, speed):
         mid = 0.5 * (lo + hi)
         lo, hi = (lo, mid) if holds(mid) else (mid, hi)
     return hi
+
+
+def structuring(p, v, B):
+    m = magnetisation(p, B)
+    return math.inf if m <= 0 else 432 * p["viscosity"] * v / (MU0 * p["solidDensity"] ** 2 * m ** 2 * p["diameter"])
 
 
 def run_summary(run):
@@ -86,6 +109,8 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("runs")
     ap.add_argument("summary")
+    ap.add_argument("--gradient-per-tesla", type=float, default=38.2,
+                    help="grad B / B of the apparatus, 1/m")
     ap.add_argument("--area", type=float, default=0.01, help="filter area of the scale-up, m^2")
     ap.add_argument("--volume", type=float, default=1e-3, help="filtrate volume of the scale-up, m^3")
     args = ap.parse_args()
@@ -94,21 +119,27 @@ def main():
         raise SystemExit(f"no runs in {args.runs}")
     p = runs[0]["params"]
     clean_speed = p["pressureDifference"] / (p["viscosity"] * p["mediumResistance"])
-    b_crit = critical_field(p, clean_speed)
+    gradient = args.gradient_per_tesla
+    b_crit = critical_field(p, clean_speed, gradient)
+    for s in runs:
+        s["cakeFormsDuringFiltration"] = int(s["cakeOnset_s"] < 0.9 * s["filtrationTime_s"])
+    held = [s["B_T"] for s in runs if not s["cakeFormsDuringFiltration"]]
+    b_crit_sim = min(held) if held else math.inf
     columns = ["B_T", "cakeHeight_m", "porosity", "tortuosity", "specificResistance_per_m2", "E_S",
                "meanAgglomerateSize", "cakeOnset_s", "filtrationTime_s", "filtrateVolume_m3",
-               "finalFiltrateVelocity_m_per_s", "phi_m", "Bcrit_forceBalance_T"]
+               "finalFiltrateVelocity_m_per_s", "cakeFormsDuringFiltration", "phi_m",
+               "Bcrit_simulation_T", "Bcrit_forceBalance_T"]
     area_sim = 4e-5 * 4e-5
     with open(args.summary, "w") as f:
         f.write(",".join(columns) + "\n")
         for s in runs:
-            m = langevin(s["B_T"], p["saturation"], p["initialSusceptibility"], p["solidDensity"])
-            m_crit = langevin(b_crit, p["saturation"], p["initialSusceptibility"], p["solidDensity"]) \
-                if math.isfinite(b_crit) else math.inf
-            s["phi_m"] = 1.0 if not math.isfinite(b_crit) else max(0.0, 1.0 - (s["B_T"] * m) / (b_crit * m_crit))
+            m = magnetisation(p, s["B_T"])
+            s["phi_m"] = 1.0 if not math.isfinite(b_crit) else \
+                max(0.0, 1.0 - (s["B_T"] * m) / (b_crit * magnetisation(p, b_crit)))
+            s["Bcrit_simulation_T"] = b_crit_sim
             s["Bcrit_forceBalance_T"] = b_crit
             f.write(",".join(f"{s[c]:.8g}" for c in columns) + "\n")
-    print(f"wrote {args.summary}")
+    print(f"wrote {args.summary}: B_crit = {b_crit_sim:g} T (simulations), {b_crit:g} T (force balance)")
 
     fig, ax = plt.subplots(figsize=(6, 4))
     for s in runs:
@@ -150,7 +181,29 @@ def main():
     ax.grid(alpha=0.3)
     fig.tight_layout()
     fig.savefig("filtrationCurves.png", dpi=120)
-    print("wrote cakeHeight.png cakeVsField.png filtrationCurves.png")
+
+    # structural phase diagram over (v, B)
+    fig, ax = plt.subplots(figsize=(6.5, 4.5))
+    b_axis = np.linspace(1e-3, max(0.12, 1.2 * max(B)), 200)
+    v_axis = np.logspace(-5, -1, 200)
+    es = np.array([[structuring(p, v, b) for b in b_axis] for v in v_axis])
+    cs = ax.contour(b_axis, v_axis, es, levels=[1, 10], colors=["tab:blue", "tab:orange"])
+    ax.clabel(cs, fmt={1: "E_S = 1", 10: "E_S = 10"})
+    hold = [holding_speed(p, b, gradient) for b in b_axis]
+    ax.fill_between(b_axis, 1e-5, np.maximum(hold, 1e-5), color="tab:green", alpha=0.2,
+                    label="field holds the beads (no cake)")
+    for s in runs:
+        ax.plot(s["B_T"], clean_speed, "ko" if s["cakeFormsDuringFiltration"] else "kx")
+    ax.plot([], [], "ko", label="run: cake forms")
+    ax.plot([], [], "kx", label="run: no cake during filtration")
+    ax.set_yscale("log")
+    ax.set_xlabel("B [T]")
+    ax.set_ylabel("filtrate velocity v [m/s]")
+    ax.set_title(f"grad B = {gradient:g} 1/m · B; ordered below E_S = 1, unstructured above 10", fontsize=9)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    fig.savefig("phaseDiagram.png", dpi=120)
+    print("wrote cakeHeight.png cakeVsField.png filtrationCurves.png phaseDiagram.png")
 
 
 if __name__ == "__main__":
