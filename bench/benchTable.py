@@ -11,8 +11,9 @@ from their scripts; "ranks" is magDEM's thread count). Rows are grouped by
 The ratio is magDEM's median over the peer's median for the same part and
 steps and the same N (or, marked *, the nearest peer N within 15 %), against
 the peer on 1 rank ("vs serial") and on as many ranks as magDEM has threads
-("same cores"). PHI and MEMORY lines of the --log files
-(the bench output) are listed after the table.
+("same cores"). Peer rows read from the peers' recorded results (a path
+with /results/) are marked "(recorded)". PHI and MEMORY lines of the --log
+files (the bench output) follow the table.
 """
 import statistics
 import sys
@@ -23,7 +24,7 @@ SCENE = {"fall": "settle A (after insertion)", "dense": "settle B (settled bed)"
 
 
 def read(paths):
-    groups = {}
+    groups, recorded = {}, set()
     for path in paths:
         with open(path) as f:
             for line in f:
@@ -32,7 +33,9 @@ def read(paths):
                     continue
                 key = (c[0], c[1], int(c[2]), int(c[3]), int(c[4]))
                 groups.setdefault(key, []).append(float(c[6]))
-    return groups
+                if "/results/" in path:
+                    recorded.add(key)
+    return groups, recorded
 
 
 def rate(key, times):
@@ -44,7 +47,7 @@ def main():
     args = sys.argv[1:]
     logs = args[args.index("--log") + 1:] if "--log" in args else []
     tsvs = args[:args.index("--log")] if "--log" in args else args
-    groups = read(tsvs)
+    groups, recorded = read(tsvs)
     peers = {}
     for key, t in groups.items():
         if key[0] != "magDEM":
@@ -68,7 +71,8 @@ def main():
                 pr = peers.get((PEER[part], part, m, ranks, steps))
                 serial = f"{med / p1:.2f}{mark}" if p1 else "-"
                 same = f"{med / pr:.2f}{mark}" if pr else "-"
-        print(f"| {SCENE.get(part, part)} | {n} | {code} | {ranks} | {steps} | {len(groups[key])} "
+        name = code + (" (recorded)" if key in recorded else "")
+        print(f"| {SCENE.get(part, part)} | {n} | {name} | {ranks} | {steps} | {len(groups[key])} "
               f"| {med:.3g} | {best:.3g} | {serial} | {same} |")
 
     for path in logs:

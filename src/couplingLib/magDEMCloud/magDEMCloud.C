@@ -1,6 +1,7 @@
 #include "magDEMCloud.H"
 #include "readMagDEMSettings.H"
 #include "Time.H"
+#include "Switch.H"
 
 #include "magDEM/io/ParticleState.hpp"
 #include "magDEM/scene/ForceAudit.hpp"
@@ -78,6 +79,15 @@ Foam::magDEMCloud::magDEMCloud
     else
     {
         particles = magDEMInput::readInitialParticles(dict, settings, mesh.time().path());
+    }
+    // particles/frozen: every particle held fixed (a prescribed bed)
+    if (dict.subOrEmptyDict("particles").getOrDefault<Switch>("frozen", false))
+    {
+        for (magDEM::Index i = 0; i < particles.size(); ++i)
+        {
+            particles.frozen[i] = 1;
+            particles.velocity[i].setZero();
+        }
     }
 
     guarded("building the scene", [&]

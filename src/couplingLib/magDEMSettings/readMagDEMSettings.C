@@ -134,7 +134,11 @@ void readPairLaws(const dictionary& parent, magDEM::SceneSettings& s)
         ? magDEM::Contact::Stiffness::forceScale
         : magDEM::Contact::Stiffness::youngsModulus;
     // forceScale 'auto' (or absent): the largest force of the audit (S8)
-    if (c.found("forceScale") && c.get<word>("forceScale") != "auto")
+    if
+    (
+        c.found("forceScale")
+    && !(c.lookup("forceScale")[0].isWord() && c.get<word>("forceScale") == "auto")
+    )
     {
         k.forceScale = checkedScalar(c, "forceScale", 1e-30, great);
     }

@@ -139,8 +139,10 @@ bool NeighbourList::needsRebuild(const Particles& particles) const
     const double limit2 = 0.25 * skin_ * skin_;
     const Index n = particles.size();
     for (Index i = 0; i < n; ++i) {
-        const Vec3 d = domain_.minimumImage(particles.position[i] - refPositions_[i]);
-        if (d.squaredNorm() > limit2) return true;
+        // The minimum image is never longer than the plain difference, so
+        // it is needed only for the few particles that moved far or wrapped.
+        const Vec3 d = particles.position[i] - refPositions_[i];
+        if (d.squaredNorm() > limit2 && domain_.minimumImage(d).squaredNorm() > limit2) return true;
     }
     return false;
 }

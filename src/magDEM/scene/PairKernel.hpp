@@ -49,7 +49,8 @@ struct PairLaws {
 
 // Periodic minimum image along one axis of d = x_i - x_j for positions in
 // the primary box (|d| < L; Simulation wraps them at construction and after
-// every move): d - L if d > L/2, d + L if d < -L/2, branch-free. For such d
+// every move): d - L if d > L/2, d + L if d < -L/2 (two compares, no
+// division and no library call as in Domain::minimumImage). For such d
 // it equals d - L nearbyint(d/L) except at |d| = L/2 exactly, far outside
 // any cut-off (the box is at least two list radii long).
 inline double periodicImage(double d, double length, double halfLength)

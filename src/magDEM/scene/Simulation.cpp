@@ -241,9 +241,11 @@ void Simulation::wrapPositions()
 {
     // Only a particle that left the primary box along a periodic axis moves.
     const Domain& box = settings_.domain;
+    const bool px = box.periodicX, py = box.periodicY;
+    const double xlo = box.lo.x(), xhi = box.hi.x(), ylo = box.lo.y(), yhi = box.hi.y();
     for (auto& x : particles_.position) {
-        const bool outside = (box.periodicX && (x.x() < box.lo.x() || x.x() >= box.hi.x()))
-                             || (box.periodicY && (x.y() < box.lo.y() || x.y() >= box.hi.y()));
+        const bool outside = (px & ((x.x() < xlo) | (x.x() >= xhi)))
+                             | (py & ((x.y() < ylo) | (x.y() >= yhi)));
         if (outside) x = box.wrap(x);
     }
 }
@@ -347,8 +349,19 @@ Vec3 Simulation::wallForceOn(Index i, Vec3& filterHistory) const
 
 void Simulation::addWallForces()
 {
+    // Most particles touch no wall: two height tests, and the spring of a
+    // filter-medium contact that just opened is released (written only if set).
+    const Domain& box = settings_.domain;
+    const bool filter = settings_.walls.filterMedium, surface = settings_.walls.liquidSurface;
     const Index n = particles_.size();
-    for (Index i = 0; i < n; ++i) particles_.force[i] += wallForceOn(i, wallHistory_[i]);
+    for (Index i = 0; i < n; ++i) {
+        const double a = 0.5 * particles_.diameter[i];
+        const double z = particles_.position[i].z();
+        if ((filter && z - box.lo.z() < a) || (surface && box.hi.z() - z < a))
+            particles_.force[i] += wallForceOn(i, wallHistory_[i]);
+        else if (wallHistory_[i] != Vec3::Zero())
+            wallHistory_[i].setZero();
+    }
 }
 
 Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
@@ -391,26 +404,21 @@ Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
 void Simulation::checkStability() const
 {
     // A stable trajectory moves no particle by more than half its diameter
-    // in one step and keeps overlaps near the allowed one.
-    // Strides |v_i| dt / d_i are ranked without root or division:
-    // |v_i|/d_i > |v_w|/d_w  <=>  |v_i|^2 d_w^2 > |v_w|^2 d_i^2.
+    // in one step and keeps overlaps near the allowed one. The common case
+    // (every stride |v| dt / d at most 1/2, every position finite) is told by
+    // one pass without root, division or dependence between particles; only
+    // otherwise is the worst particle looked for.
     const Index n = particles_.size();
-    Index worst = 0;
-    double worstV2 = 0.0, worstD2 = 1.0;
+    const double dt2 = timeStep_ * timeStep_;
+    bool suspect = false;
     for (Index i = 0; i < n; ++i) {
-        const double v2 = particles_.velocity[i].squaredNorm();
-        const double d2 = particles_.diameter[i] * particles_.diameter[i];
-        if (!(v2 * worstD2 <= worstV2 * d2)) { worstV2 = v2; worstD2 = d2; worst = i; } // catches NaN
+        const double d = particles_.diameter[i];
+        suspect |= !(particles_.velocity[i].squaredNorm() * dt2 <= 0.25 * d * d) // catches NaN
+                   | !particles_.position[i].allFinite();
     }
-    const double worstStride = std::sqrt(worstV2 / worstD2) * timeStep_;
-    if (!std::isfinite(worstStride) || !particles_.position[worst].allFinite())
-        reportInstability(worst, "non-finite velocity or position");
-    if (worstStride > 0.5) {
-        std::ostringstream what;
-        what << "moved " << worstStride << " diameters in one step";
-        reportInstability(worst, what.str());
-    }
+    if (suspect) checkStrides();
     if (maxOverlapRatio_ < 20.0) return;
+    Index worst = 0;
     double worstOverlap = -1.0;
     for (Index i = 0; i < n; ++i)
         for (Index j = i + 1; j < n; ++j) {
@@ -422,6 +430,24 @@ void Simulation::checkStability() const
     what << "contact overlap " << worstOverlap << " m, " << maxOverlapRatio_
          << " times the allowed overlap";
     reportInstability(worst, what.str());
+}
+
+void Simulation::checkStrides() const
+{
+    for (Index i = 0; i < particles_.size(); ++i)
+        if (!particles_.position[i].allFinite()) reportInstability(i, "non-finite position");
+    double worstStride = 0.0;
+    Index worst = 0;
+    for (Index i = 0; i < particles_.size(); ++i) {
+        const double stride = particles_.velocity[i].norm() * timeStep_ / particles_.diameter[i];
+        if (!(stride <= worstStride)) { worstStride = stride; worst = i; } // catches NaN
+    }
+    if (!std::isfinite(worstStride)) reportInstability(worst, "non-finite velocity");
+    if (worstStride > 0.5) {
+        std::ostringstream what;
+        what << "moved " << worstStride << " diameters in one step";
+        reportInstability(worst, what.str());
+    }
 }
 
 void Simulation::reportInstability(Index i, const std::string& what) const

@@ -80,6 +80,7 @@ private:
     void refreshSlowCadence();
     void updateMagnetisation();
     void checkStability() const;
+    void checkStrides() const; // reports a non-finite position or velocity, or a stride > d/2
     [[noreturn]] void reportInstability(Index i, const std::string& what) const;
     double mobilityTimeStep() const;
 

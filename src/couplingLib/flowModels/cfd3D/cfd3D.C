@@ -1,0 +1,512 @@
+#include "cfd3D.H"
+#include "magDEMCloud.H"
+#include "dictionaryChecks.H"
+#include "filterMediumPressureFvPatchScalarField.H"
+#include "addToRunTimeSelectionTable.H"
+#include "fixedValueFvPatchFields.H"
+#include "zeroGradientFvPatchFields.H"
+#include "IOdictionary.H"
+#include "fvc.H"
+#include "fvm.H"
+#include "fvMatrices.H"
+
+namespace Foam
+{
+namespace flowModels
+{
+    defineTypeNameAndDebug(cfd3D, 0);
+    addToRunTimeSelectionTable(flowModel, cfd3D, dictionary);
+}
+}
+
+namespace
+{
+
+const Foam::word stateName("cfd3D");
+
+// 'cakeAnalysis' (true) or a number >= 1 (false, value in tau)
+bool readTortuosity(const Foam::dictionary& dict, Foam::scalar& tau)
+{
+    using namespace Foam;
+    tau = 1;
+    if (!dict.found("tortuosity"))
+    {
+        return true;
+    }
+    ITstream& is = dict.lookup("tortuosity");
+    const token t(is);
+    if (t.isWord() && t.wordToken() == "cakeAnalysis")
+    {
+        return true;
+    }
+    if (t.isNumber() && t.number() >= 1 && t.number() <= 100)
+    {
+        tau = t.number();
+        return false;
+    }
+    FatalIOErrorInFunction(dict)
+        << "Entry 'tortuosity' of dictionary " << dict.name() << " is " << t
+        << "; expected 'cakeAnalysis' or a value in [1, 100]" << nl
+        << exit(FatalIOError);
+    return true;
+}
+
+Foam::label patchOf(const Foam::fvMesh& mesh, const Foam::dictionary& dict, const Foam::word& key,
+                    const Foam::word& deflt)
+{
+    using namespace Foam;
+    const word name(dict.getOrDefault<word>(key, deflt));
+    const label patchi = mesh.boundaryMesh().findPatchID(name);
+    if (patchi < 0)
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << key << "' of dictionary " << dict.name() << ": the mesh has no patch '"
+            << name << "'; patches: " << mesh.boundaryMesh().names() << nl << exit(FatalIOError);
+    }
+    return patchi;
+}
+
+bool differs(Foam::scalar a, Foam::scalar b)
+{
+    return Foam::mag(a - b) > 1e-12*Foam::max(Foam::mag(a), Foam::mag(b));
+}
+
+} // End anonymous namespace
+
+
+Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
+:
+    flowModel(mesh, dict),
+    pressureDifference_(0),
+    mediumResistance_(0),
+    viscosity_(0),
+    density_(0),
+    nCorrectors_(3),
+    smoothing_(false),
+    smoothingLength_(1),
+    tortuosityFromCake_(true),
+    tortuositySetting_(1),
+    kozenyConstant_(2.5),
+    minFluidFraction_(0.1),
+    analysisInterval_(1e-4),
+    descendingSurface_(true),
+    analysisDict_(dict.subOrEmptyDict("cakeAnalysisProps")),
+    topPatch_(-1),
+    mediumPatch_(-1),
+    U_
+    (
+        IOobject("U", mesh.time().timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+        mesh
+    ),
+    p_
+    (
+        IOobject("p", mesh.time().timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+        mesh
+    ),
+    phi_
+    (
+        IOobject
+        (
+            "phi", mesh.time().timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE
+        ),
+        fvc::flux(U_)
+    ),
+    eps_
+    (
+        IOobject
+        (
+            "fluidFraction", mesh.time().timeName(), mesh, IOobject::READ_IF_PRESENT,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("one", dimless, 1),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    Kd_
+    (
+        IOobject
+        (
+            "dragCoefficient", mesh.time().timeName(), mesh, IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedScalar("zero", inv(dimTime), 0),
+        zeroGradientFvPatchScalarField::typeName
+    ),
+    KdUp_
+    (
+        IOobject("KdUp", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+        mesh,
+        dimensionedVector("zero", dimVelocity/dimTime, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    Up_
+    (
+        IOobject
+        (
+            "particleVelocity", mesh.time().timeName(), mesh, IOobject::NO_READ,
+            IOobject::AUTO_WRITE
+        ),
+        mesh,
+        dimensionedVector("zero", dimVelocity, Zero),
+        zeroGradientFvPatchVectorField::typeName
+    ),
+    meanDiameter_(0),
+    tortuosity_(1),
+    dragToParticles_(true),
+    firstStep_(true),
+    epsOfStartTime_(false),
+    filterArea_(0),
+    surfaceHeight_(mesh.bounds().max().z()),
+    filtrateVolume_(0),
+    velocity_(0),
+    lastAnalysisTime_(-GREAT),
+    finished_(false),
+    cake_(),
+    dragOnParticles_(Zero),
+    sourceOnLiquid_(Zero),
+    continuityError_(0),
+    relativeContinuityError_(0),
+    hydraulicTortuosity_(1)
+{
+    using namespace magDEMInput;
+    if (!dict.isDict("cfd3DProps"))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Missing sub-dictionary 'cfd3DProps' in dictionary " << dict.name()
+            << " (flowModel cfd3D)" << nl << exit(FatalIOError);
+    }
+    const dictionary& props = dict.subDict("cfd3DProps");
+    pressureDifference_ = checkedScalar(props, "pressureDifference", 0, 1e9);
+    mediumResistance_ = checkedScalar(props, "mediumResistance", 1, 1e16);
+    nCorrectors_ = checkedLabel(props, "nCorrectors", 1, 100, nCorrectors_);
+    smoothing_ = checkedWord(props, "smoothing", {"none", "diffusion"}, "none") == "diffusion";
+    smoothingLength_ = checkedScalar(props, "smoothingLength", 0, 100, smoothingLength_);
+    tortuosityFromCake_ = readTortuosity(props, tortuositySetting_);
+    tortuosity_ = tortuositySetting_;
+    minFluidFraction_ = checkedScalar(props, "minFluidFraction", 1e-3, 0.9, minFluidFraction_);
+    analysisInterval_ = checkedScalar(props, "analysisInterval", 0, 1e3, analysisInterval_);
+    descendingSurface_ =
+        checkedWord(props, "liquidSurface", {"descending", "fixed"}, "descending") == "descending";
+    topPatch_ = patchOf(mesh, props, "topPatch", "top");
+    mediumPatch_ = patchOf(mesh, props, "mediumPatch", "filterMedium");
+
+    const dictionary material(dict.subOrEmptyDict("material"));
+    viscosity_ = checkedScalar(material, "viscosity", 1e-7, 1e3, 1e-3);
+    density_ = checkedScalar(material, "liquidDensity", 0, 1e5, 1000);
+    if (density_ <= 0)
+    {
+        FatalIOErrorInFunction(material)
+            << "Entry 'liquidDensity' of dictionary " << material.name()
+            << " is " << density_ << "; flowModel cfd3D needs a liquid: expected a value in"
+            << " (0, 1e5]" << nl << exit(FatalIOError);
+    }
+    kozenyConstant_ = readCakeSettings(analysisDict_).kozenyConstant;
+
+    const boundBox& bb = mesh.bounds();
+    filterArea_ = (bb.max().x() - bb.min().x())*(bb.max().y() - bb.min().y());
+    velocity_ = characteristicSpeed();
+
+    setPressureBoundaries();
+    mesh.setFluxRequired(p_.name());
+
+    // the old-time levels of eps (d eps/dt) and phi (D10); a restart reads
+    // the fluid fraction of the previous step from the start time
+    epsOfStartTime_ = IOobject
+    (
+        eps_.name(), mesh.time().timeName(), mesh, IOobject::MUST_READ
+    ).typeHeaderOk<volScalarField>(true);
+    eps_.oldTime();
+    phi_.oldTime();
+
+    // restart: the liquid surface and filtrate volume of the start time
+    IOobject stateIO
+    (
+        stateName, mesh.time().timeName(), "uniform", mesh.time(),
+        IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+    );
+    if (stateIO.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary state(stateIO);
+        surfaceHeight_ = state.get<scalar>("liquidSurface");
+        filtrateVolume_ = state.get<scalar>("filtrateVolume");
+        Info<< "cfd3D: continuing with the liquid surface at " << surfaceHeight_
+            << " m and filtrate volume " << filtrateVolume_ << " m^3" << endl;
+    }
+
+    const fileName dir(mesh.time().path()/"postProcessing"/"cfd3D"/mesh.time().timeName());
+    mkDir(dir);
+    table_.reset(new OFstream(dir/"flow.dat"));
+    table_().precision(10);
+    table_()
+        << "# time_s superficialVelocity_m_per_s filtrateVolume_m3 liquidSurface_m"
+        << " pressureDifference_Pa columnPressureDrop_Pa mediumPressureDrop_Pa"
+        << " cakeHeight_m cakePorosity pathTortuosity hydraulicTortuosity"
+        << " ruthVelocity_m_per_s dragOnParticlesZ_N sourceOnLiquidZ_N exchangeImbalance"
+        << " continuityError relativeContinuityError" << nl;
+
+    Info<< "cfd3D: dp = " << pressureDifference_ << " Pa, R_m = " << mediumResistance_
+        << " 1/m, " << nCorrectors_ << " PISO correctors, smoothing "
+        << (smoothing_ ? "diffusion" : "none");
+    if (smoothing_) Info<< " (" << smoothingLength_ << " diameters)";
+    Info<< ", tortuosity ";
+    if (tortuosityFromCake_) Info<< "from the cake analysis";
+    else Info<< tortuositySetting_;
+    Info<< ", liquid surface " << (descendingSurface_ ? "descending" : "fixed")
+        << ", clean-medium velocity " << characteristicSpeed() << " m/s" << endl;
+}
+
+
+Foam::scalar Foam::flowModels::cfd3D::characteristicSpeed() const
+{
+    // (S16) with no cake
+    return pressureDifference_/(viscosity_*mediumResistance_);
+}
+
+
+Foam::scalar Foam::flowModels::cfd3D::dragFactor
+(
+    scalar eps,
+    scalar tortuosity,
+    scalar kozenyConstant
+)
+{
+    // (D3): Kozeny-Carman (S17) per particle, never below Stokes
+    return max(1, 2*kozenyConstant*sqr(tortuosity)*(1 - eps)/sqr(eps));
+}
+
+
+void Foam::flowModels::cfd3D::setPressureBoundaries()
+{
+    auto& pb = p_.boundaryFieldRef();
+    const scalar nu = viscosity_/density_;
+
+    if (!isA<filterMediumPressureFvPatchScalarField>(pb[mediumPatch_]))
+    {
+        FatalErrorInFunction
+            << "Field p, patch " << mesh_.boundary()[mediumPatch_].name()
+            << ": flowModel cfd3D needs type filterMediumPressure (the filter medium),"
+            << " not " << pb[mediumPatch_].type() << exit(FatalError);
+    }
+    auto& medium = refCast<filterMediumPressureFvPatchScalarField>(pb[mediumPatch_]);
+    if (differs(medium.mediumResistance(), mediumResistance_) || differs(medium.nu(), nu))
+    {
+        WarningInFunction
+            << "Field p, patch " << mesh_.boundary()[mediumPatch_].name()
+            << ": mediumResistance " << medium.mediumResistance() << " and nu " << medium.nu()
+            << " replaced by cfd3DProps/mediumResistance " << mediumResistance_
+            << " and material viscosity/liquidDensity " << nu << endl;
+    }
+    medium.setMedium(mediumResistance_, nu);
+
+    if (!isA<fixedValueFvPatchScalarField>(pb[topPatch_]))
+    {
+        FatalErrorInFunction
+            << "Field p, patch " << mesh_.boundary()[topPatch_].name()
+            << ": flowModel cfd3D needs type fixedValue (the pressure of the feed),"
+            << " not " << pb[topPatch_].type() << exit(FatalError);
+    }
+    const scalar pOut = gAverage(medium.p0());
+    const scalar pTop = pOut + pressureDifference_/density_;
+    if (pb[topPatch_].size() && differs(gAverage(pb[topPatch_]), pTop))
+    {
+        WarningInFunction
+            << "Field p, patch " << mesh_.boundary()[topPatch_].name() << ": value "
+            << gAverage(pb[topPatch_]) << " replaced by p0 + pressureDifference/liquidDensity = "
+            << pTop << " m^2/s^2" << endl;
+    }
+    pb[topPatch_] == pTop;
+    Info<< "cfd3D: p = " << pTop << " m^2/s^2 at patch " << mesh_.boundary()[topPatch_].name()
+        << ", filter medium at patch " << mesh_.boundary()[mediumPatch_].name()
+        << " (p0 = " << pOut << " m^2/s^2, nu = " << nu << " m^2/s)" << endl;
+}
+
+
+void Foam::flowModels::cfd3D::analyse(const magDEMCloud& cloud)
+{
+    cake_ = analyseCake(cloud, analysisDict_);
+    tortuosity_ = tortuosityFromCake_ ? cake_.tortuosity : tortuositySetting_;
+    lastAnalysisTime_ = mesh_.time().value();
+}
+
+
+void Foam::flowModels::cfd3D::solveFlow()
+{
+    const scalar nu = viscosity_/density_;
+    #include "UEqn.H"
+    #include "pEqn.H"
+}
+
+
+void Foam::flowModels::cfd3D::evolve(magDEMCloud& cloud, scalar deltaT)
+{
+    if (mesh_.time().value() - lastAnalysisTime_ >= analysisInterval_ - SMALL*deltaT)
+    {
+        analyse(cloud);
+    }
+
+    if (firstStep_)
+    {
+        dragToParticles_ = cloud.simulation().settings().models.drag;
+        if (!dragToParticles_)
+        {
+            WarningInFunction
+                << "forceModels has no drag: the liquid feels the particles, the"
+                << " particles do not feel the liquid (one-way coupling)" << endl;
+        }
+    }
+
+    particlesToCells(cloud);
+    if (firstStep_ && !epsOfStartTime_)
+    {
+        // a new run: no d(eps)/dt in the first step
+        eps_.oldTime().primitiveFieldRef() = eps_.primitiveField();
+        eps_.oldTime().correctBoundaryConditions();
+    }
+    firstStep_ = false;
+
+    solveFlow();
+    cellsToParticles(cloud);
+    diagnose(cloud);
+
+    if (descendingSurface_)
+    {
+        // the surface descends steadily through the DEM substeps of this step
+        cloud.simulation().setLiquidSurface(surfaceHeight_, -velocity_);
+        surfaceHeight_ -= velocity_*deltaT;
+    }
+    filtrateVolume_ += velocity_*filterArea_*deltaT;
+    writeRow();
+
+    // batch filter: the liquid is gone when the surface reaches the cake
+    finished_ = descendingSurface_ && surfaceHeight_ <= cake_.height + cake_.layerHeight;
+}
+
+
+void Foam::flowModels::cfd3D::diagnose(const magDEMCloud& cloud)
+{
+    const scalarField& V = mesh_.V();
+    const fvPatch& medium = mesh_.boundary()[mediumPatch_];
+
+    // superficial velocity through the medium (outflow positive)
+    const scalar mediumArea = gSum(medium.magSf());
+    velocity_ = gSum(phi_.boundaryField()[mediumPatch_])/mediumArea;
+
+    // liquid source of (D6) integrated, in N (dynamic)
+    sourceOnLiquid_ = Zero;
+    forAll(V, c)
+    {
+        sourceOnLiquid_ -= density_*V[c]*(Kd_[c]*U_[c] - KdUp_[c]);
+    }
+    reduce(sourceOnLiquid_, sumOp<vector>());
+
+    // drag on the particles as magDEM applies it (or would, one-way)
+    dragOnParticles_ = Zero;
+    const auto& P = cloud.simulation().particles();
+    const auto& drag = cloud.simulation().drag();
+    label largest = -1;
+    scalar largestForce = 0;
+    for (label i = 0; i < P.size(); ++i)
+    {
+        vector fi;
+        if (dragToParticles_)
+        {
+            const magDEM::Vec3 f = drag.coefficient[i]*(drag.liquidVelocity[i] - P.velocity[i]);
+            fi = vector(f.x(), f.y(), f.z());
+        }
+        else
+        {
+            const magDEM::Vec3& v = P.velocity[i];
+            fi = beta_[i]*(liquidAtParticle_[i] - vector(v.x(), v.y(), v.z()));
+        }
+        dragOnParticles_ += fi;
+        if (mag(fi) > largestForce)
+        {
+            largestForce = mag(fi);
+            largest = i;
+        }
+    }
+    if (debug && largest >= 0)
+    {
+        const magDEM::Vec3& x = P.position[largest];
+        const magDEM::Vec3& v = P.velocity[largest];
+        Info<< "cfd3D: largest drag " << largestForce << " N on particle " << largest
+            << " (id " << P.id[largest] << ") at (" << x.x() << ' ' << x.y() << ' ' << x.z()
+            << "), beta " << beta_[largest] << " kg/s, liquid " << liquidAtParticle_[largest]
+            << ", particle (" << v.x() << ' ' << v.y() << ' ' << v.z() << ") m/s" << endl;
+    }
+
+    // continuity (D5): local error per step (OpenFOAM's sum local) and the
+    // largest cell imbalance relative to the flow through a cell
+    const volScalarField contErr(fvc::div(phi_) + fvc::ddt(eps_));
+    const scalar deltaT = mesh_.time().deltaTValue();
+    continuityError_ = deltaT*gSum(mag(contErr.primitiveField())*V)/gSum(V);
+    const scalar dz = cloud.voxels().grid().edge.z();
+    relativeContinuityError_ =
+        gMax(mag(contErr.primitiveField()))*dz/max(mag(velocity_), VSMALL);
+
+    // hydraulic tortuosity (D14): mean speed / mean axial speed in the cake
+    const magDEM::VoxelGrid& grid = cloud.voxels().grid();
+    const labelList& cellOf = cloud.voxels().meshCellOfVoxel();
+    const label cakeLayers =
+        cake_.layerHeight > 0 ? label(std::round(cake_.height/cake_.layerHeight)) : 0;
+    scalar speed = 0, axial = 0;
+    for (label v = 0; v < min(cakeLayers, grid.layers())*grid.layerSize(); ++v)
+    {
+        speed += mag(U_[cellOf[v]]);
+        axial += mag(U_[cellOf[v]].z());
+    }
+    hydraulicTortuosity_ = axial > 0 ? speed/axial : 1;
+}
+
+
+void Foam::flowModels::cfd3D::writeRow()
+{
+    const fvPatch& medium = mesh_.boundary()[mediumPatch_];
+    const fvPatch& top = mesh_.boundary()[topPatch_];
+    const auto& mediumBC =
+        refCast<const filterMediumPressureFvPatchScalarField>(p_.boundaryField()[mediumPatch_]);
+    const scalar pOut = gSum(mediumBC.p0()*medium.magSf())/gSum(medium.magSf());
+    const scalar pMedium = gSum(mediumBC*medium.magSf())/gSum(medium.magSf());
+    const scalar pTop =
+        gSum(p_.boundaryField()[topPatch_]*top.magSf())/gSum(top.magSf());
+    const scalar ruth =
+        pressureDifference_/(viscosity_*(mediumResistance_ + cake_.resistance));
+    const scalar imbalance =
+        mag(dragOnParticles_ + sourceOnLiquid_)/max(mag(dragOnParticles_), VSMALL);
+
+    table_()
+        << mesh_.time().value() << ' ' << velocity_ << ' ' << filtrateVolume_ << ' '
+        << surfaceHeight_ << ' ' << density_*(pTop - pOut) << ' '
+        << density_*(pTop - pMedium) << ' ' << density_*(pMedium - pOut) << ' '
+        << cake_.height << ' ' << cake_.porosity << ' ' << cake_.tortuosity << ' '
+        << hydraulicTortuosity_ << ' ' << ruth << ' ' << dragOnParticles_.z() << ' '
+        << sourceOnLiquid_.z() << ' ' << imbalance << ' ' << continuityError_ << ' '
+        << relativeContinuityError_ << nl;
+
+    Info<< "cfd3D: superficial velocity " << velocity_ << " m/s (Ruth law of the cake "
+        << ruth << "), column pressure drop " << density_*(pTop - pMedium)
+        << " Pa, continuity error " << continuityError_ << ", exchange imbalance "
+        << imbalance << endl;
+}
+
+
+void Foam::flowModels::cfd3D::write() const
+{
+    IOdictionary state
+    (
+        IOobject
+        (
+            stateName, mesh_.time().timeName(), "uniform", mesh_.time(),
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        )
+    );
+    state.add("liquidSurface", surfaceHeight_);
+    state.add("filtrateVolume", filtrateVolume_);
+    state.add("filtrateVelocity", velocity_);
+    const unsigned precision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(17);
+    state.regIOobject::write();
+    IOstream::defaultPrecision(precision);
+    table_().flush();
+}

@@ -1,0 +1,203 @@
+/*---------------------------------------------------------------------------*\
+  magFiltFoam: magnetic-field-enhanced cake filtration, CFD-DEM on OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::flowModels::cfd3D
+
+Description
+    Volume-averaged incompressible liquid flow through the suspension and
+    the cake, coupled to the particles every solver time step
+    (doc/theory/cfd3D.md; equation numbers (Dn) are that page's).
+
+    - (D1) fluid fraction eps per cell from the exact solid volume of the
+      particles in it (magDEM solidVolumePerCell), optionally smoothed (D4).
+    - (D5) continuity d(eps)/dt + div(phi) = 0, phi the superficial flux.
+    - (D6) momentum for the interstitial velocity U, kinematic pressure p:
+        d(eps U)/dt + div(phi U) - div(eps nu grad U) - div(eps nu dev2 T(grad U))
+            = -grad p - Kd (U - Up)
+      with the drag implicit; Kd [1/s] and Kd Up are the particles' drag
+      coefficients prorated to the cells (D7), (D8).
+    - (D3) drag coefficient of particle i:
+        beta_i = 3 pi eta d_i f(eps_i),  f = max(1, 2 k0 tau^2 (1 - eps)/eps^2),
+      Stokes for a lone particle, Kozeny-Carman (S17) in a packed bed, so
+      that a homogeneous bed gives the Ruth law (S16) exactly.
+    - PISO without momentum predictor (UEqn.H, pEqn.H): face conductance
+      Dp = harmonic mean of eps/A (D9), the old-time term with the old face
+      flux (D10), U reconstructed from the superficial flux (D11).
+    - Boundaries: fixed pressure p0 + dp/rho at the top, the filter medium
+      as a Darcy resistance (filterMediumPressure, (D12)), cyclic sides.
+    - Back to the particles: u_i = sum_c w_ic U_c and beta_i, set in magDEM.
+
+    The table postProcessing/cfd3D/<startTime>/flow.dat holds per step the
+    superficial velocity at the medium, the filtrate volume, the pressure
+    drops, the cake, the path and hydraulic tortuosities, the Ruth velocity
+    of the analysed cake, the momentum exchange balance and the continuity
+    error.
+
+Usage
+    \verbatim
+    flowModel   cfd3D;
+    cfd3DProps
+    {
+        pressureDifference  60000;      // Pa, top minus filtrate side
+        mediumResistance    1e9;        // R_m, 1/m
+        nCorrectors         3;          // PISO pressure corrections per step
+        smoothing           none;       // none | diffusion
+        smoothingLength     1;          // diameters (smoothing diffusion)
+        tortuosity          cakeAnalysis;  // cakeAnalysis | a number >= 1
+        liquidSurface       descending; // descending (batch) | fixed (full column)
+        minFluidFraction    0.1;        // floor of eps
+        analysisInterval    1e-4;       // s, cake analysis cadence
+        topPatch            top;
+        mediumPatch         filterMedium;
+    }
+    cakeAnalysisProps { kozenyConstant 2.5; cakeThreshold 0.75; }
+    \endverbatim
+
+    Fields: 0/U (interstitial velocity) and 0/p (kinematic pressure, with
+    type fixedValue at topPatch and filterMediumPressure at mediumPatch).
+    Written: U, p, phi, fluidFraction, dragCoefficient (Kd), particleVelocity,
+    and <time>/uniform/cfd3D (liquid surface, filtrate volume). A restart
+    reads U, p, phi and fluidFraction (the d(eps)/dt of its first step).
+    DebugSwitches { cfd3D 1; } prints the largest particle drag of each step.
+
+SourceFiles
+    cfd3D.C
+    cfd3DCoupling.C
+    particleCellWeights.C
+    UEqn.H
+    pEqn.H
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef flowModels_cfd3D_H
+#define flowModels_cfd3D_H
+
+#include "flowModel.H"
+#include "volFields.H"
+#include "surfaceFields.H"
+#include "OFstream.H"
+#include "cakeState.H"
+#include "particleCellWeights.H"
+
+#include <vector>
+
+namespace Foam
+{
+namespace flowModels
+{
+
+class cfd3D
+:
+    public flowModel
+{
+    // Settings
+
+        scalar pressureDifference_;   // Pa
+        scalar mediumResistance_;     // 1/m
+        scalar viscosity_;            // eta, Pa s
+        scalar density_;              // rho_l, kg/m^3
+        label nCorrectors_;
+        bool smoothing_;
+        scalar smoothingLength_;      // diameters
+        bool tortuosityFromCake_;
+        scalar tortuositySetting_;
+        scalar kozenyConstant_;
+        scalar minFluidFraction_;
+        scalar analysisInterval_;
+        bool descendingSurface_;
+        dictionary analysisDict_;
+        label topPatch_;
+        label mediumPatch_;
+
+    // Fields
+
+        volVectorField U_;            // interstitial velocity [m/s]
+        volScalarField p_;            // kinematic pressure [m^2/s^2]
+        surfaceScalarField phi_;      // superficial flux [m^3/s]
+        volScalarField eps_;          // fluid fraction
+        volScalarField Kd_;           // drag coefficient per unit liquid mass [1/s]
+        volVectorField KdUp_;         // Kd times the drag-weighted particle velocity [m/s^2]
+        volVectorField Up_;           // drag-weighted particle velocity [m/s] (output)
+
+    // Coupling state
+
+        cfd3DCoupling::particleCellWeights weights_;
+        List<scalar> beta_;           // particle drag coefficients [kg/s]
+        List<vector> liquidAtParticle_;
+        scalar meanDiameter_;
+        scalar tortuosity_;
+        bool dragToParticles_;
+        bool firstStep_;
+        bool epsOfStartTime_;         // fluidFraction read (restart)
+
+    // Filtration state
+
+        scalar filterArea_;
+        scalar surfaceHeight_;
+        scalar filtrateVolume_;
+        scalar velocity_;             // superficial velocity at the medium
+        scalar lastAnalysisTime_;
+        bool finished_;
+        cakeState cake_;
+
+    // Diagnostics of the step
+
+        vector dragOnParticles_;      // N
+        vector sourceOnLiquid_;       // N
+        scalar continuityError_;
+        scalar relativeContinuityError_;
+        scalar hydraulicTortuosity_;
+
+        mutable autoPtr<OFstream> table_;
+
+
+    // Private member functions
+
+        //- Apply cfd3DProps to the pressure boundary conditions
+        void setPressureBoundaries();
+
+        //- The cake analysis and the tortuosity of the drag law
+        void analyse(const magDEMCloud& cloud);
+
+        //- Particles to cells: eps, beta_i, Kd, Kd Up (D1)-(D8)
+        void particlesToCells(const magDEMCloud& cloud);
+
+        //- Cells to particles: liquid velocity and drag coefficients in magDEM
+        void cellsToParticles(magDEMCloud& cloud);
+
+        //- (D4): solve (1 - L^2 laplacian) f_s = f
+        void smooth(volScalarField& field) const;
+        void smooth(volVectorField& field) const;
+
+        //- One PISO step of (D5), (D6)
+        void solveFlow();
+
+        //- Superficial velocity, pressure drops, balances, tortuosity
+        void diagnose(const magDEMCloud& cloud);
+
+        void writeRow();
+
+public:
+
+    TypeName("cfd3D");
+
+    cfd3D(const fvMesh& mesh, const dictionary& dict);
+
+    //- dp/(eta R_m): the clean-medium filtrate velocity
+    scalar characteristicSpeed() const override;
+
+    void evolve(magDEMCloud& cloud, scalar deltaT) override;
+
+    bool finished() const override { return finished_; }
+
+    void write() const override;
+
+    //- f of (D3): 1 for a lone particle, Kozeny-Carman (S17) in a bed
+    static scalar dragFactor(scalar eps, scalar tortuosity, scalar kozenyConstant);
+};
+
+} // End namespace flowModels
+} // End namespace Foam
+
+#endif

@@ -1,0 +1,174 @@
+// flowModel cfd3D: the exchange between particles and cells,
+// doc/theory/cfd3D.md (D1)-(D4), (D7), (D8), (D13).
+
+#include "cfd3D.H"
+#include "magDEMCloud.H"
+#include "fvm.H"
+#include "fvMatrices.H"
+#include "zeroGradientFvPatchFields.H"
+
+#include "magDEM/analysis/SphereBoxOverlap.hpp"
+#include "magDEM/core/Types.hpp"
+
+namespace
+{
+
+// The solver of the smoothing equation (D4): symmetric, to round-off
+Foam::dictionary smoothingSolver()
+{
+    Foam::dictionary d;
+    d.add("solver", "PCG");
+    d.add("preconditioner", "DIC");
+    d.add("tolerance", 1e-15);
+    d.add("relTol", 0.0);
+    d.add("maxIter", 1000);
+    return d;
+}
+
+} // End anonymous namespace
+
+
+void Foam::flowModels::cfd3D::particlesToCells(const magDEMCloud& cloud)
+{
+    const magDEM::Particles& P = cloud.simulation().particles();
+    const magDEM::VoxelGrid& grid = cloud.voxels().grid();
+    const labelList& cellOf = cloud.voxels().meshCellOfVoxel();
+    const label n = P.size();
+
+    weights_.build(P, grid, cellOf);
+    meanDiameter_ = 0;
+    for (label i = 0; i < n; ++i)
+    {
+        meanDiameter_ += P.diameter[i];
+    }
+    meanDiameter_ /= max(n, 1);
+
+    // (D1) fluid fraction from the exact solid volume per cell
+    const std::vector<double> solid = magDEM::solidVolumePerCell(P, grid);
+    const scalar cellVolume = grid.cellVolume();
+    scalarField& eps = eps_.primitiveFieldRef();
+    forAll(cellOf, v)
+    {
+        eps[cellOf[v]] = max(1 - solid[v]/cellVolume, minFluidFraction_);
+    }
+    eps_.correctBoundaryConditions();
+    if (smoothing_)
+    {
+        smooth(eps_);
+    }
+
+    // (D3) drag coefficient of every particle at its fluid fraction (D2)
+    const List<scalar> epsAtParticle(weights_.gather(eps_.primitiveField()));
+    beta_.setSize(n);
+    List<vector> betaV(n);
+    for (label i = 0; i < n; ++i)
+    {
+        const scalar d = P.diameter[i];
+        beta_[i] = 3*constant::mathematical::pi*viscosity_*d
+            *dragFactor(epsAtParticle[i], tortuosity_, kozenyConstant_);
+        const magDEM::Vec3& v = P.velocity[i];
+        betaV[i] = beta_[i]*vector(v.x(), v.y(), v.z());
+    }
+
+    // (D7), (D8): prorated to the cells, per unit liquid mass
+    scalarField& Kd = Kd_.primitiveFieldRef();
+    vectorField& KdUp = KdUp_.primitiveFieldRef();
+    Kd = 0;
+    KdUp = Zero;
+    weights_.scatter(beta_, Kd);
+    weights_.scatter(betaV, KdUp);
+    const scalarField& V = mesh_.V();
+    Kd /= density_*V;
+    KdUp /= density_*V;
+    Kd_.correctBoundaryConditions();
+    KdUp_.correctBoundaryConditions();
+    if (smoothing_)
+    {
+        smooth(Kd_);
+        smooth(KdUp_);
+    }
+
+    // drag-weighted particle velocity, for output
+    Up_.primitiveFieldRef() = KdUp/max(Kd, VSMALL);
+    Up_.correctBoundaryConditions();
+}
+
+
+void Foam::flowModels::cfd3D::cellsToParticles(magDEMCloud& cloud)
+{
+    // (D13): u_i = sum_c w_ic U_c, of the smoothed U when eps is smoothed
+    // (the transpose of the smoothing of the drag: momentum is conserved)
+    if (smoothing_)
+    {
+        volVectorField Us
+        (
+            IOobject("Usmoothed", mesh_.time().timeName(), mesh_),
+            mesh_,
+            dimensionedVector("zero", dimVelocity, Zero),
+            zeroGradientFvPatchVectorField::typeName
+        );
+        Us.primitiveFieldRef() = U_.primitiveField();
+        Us.correctBoundaryConditions();
+        smooth(Us);
+        liquidAtParticle_ = weights_.gather(Us.primitiveField());
+    }
+    else
+    {
+        liquidAtParticle_ = weights_.gather(U_.primitiveField());
+    }
+
+    // the mean filtrate velocity for the cloud's report (E_S of the cake
+    // analysis), then the velocity of every particle
+    cloud.setLiquidVelocity(vector(0, 0, -mag(velocity_)));
+    if (!dragToParticles_)
+    {
+        return;
+    }
+    const label n = liquidAtParticle_.size();
+    std::vector<magDEM::Vec3> u(n);
+    std::vector<double> beta(n);
+    for (label i = 0; i < n; ++i)
+    {
+        const vector& ui = liquidAtParticle_[i];
+        u[i] = magDEM::Vec3(ui.x(), ui.y(), ui.z());
+        beta[i] = beta_[i];
+    }
+    cloud.simulation().setLiquidVelocity(u);
+    cloud.simulation().setDragCoefficients(beta);
+}
+
+
+void Foam::flowModels::cfd3D::smooth(volScalarField& field) const
+{
+    // (D4): (1 - L^2 laplacian) f_s = f, zero gradient at the medium and
+    // the top; conserves the integral and keeps f within its bounds
+    const dimensionedScalar L2("L2", dimArea, sqr(smoothingLength_*meanDiameter_));
+    volScalarField f
+    (
+        IOobject(field.name() + "Smoothed", mesh_.time().timeName(), mesh_),
+        mesh_,
+        dimensioned<scalar>("zero", field.dimensions(), 0),
+        zeroGradientFvPatchScalarField::typeName
+    );
+    f.primitiveFieldRef() = field.primitiveField();
+    f.correctBoundaryConditions();
+    const volScalarField source(field.name() + "Source", f);
+    fvScalarMatrix eqn
+    (
+        fvm::Sp(dimensionedScalar("one", dimless, 1), f) - fvm::laplacian(L2, f) == source
+    );
+    eqn.solve(smoothingSolver());
+    field.primitiveFieldRef() = f.primitiveField();
+    field.correctBoundaryConditions();
+}
+
+
+void Foam::flowModels::cfd3D::smooth(volVectorField& field) const
+{
+    for (direction d = 0; d < vector::nComponents; ++d)
+    {
+        volScalarField component(field.component(d));
+        smooth(component);
+        field.replace(d, component);
+    }
+}

@@ -1,0 +1,41 @@
+# flowModel cfd3D, the Ruth limit (doc/theory/cfd3D.md, verification): a
+# frozen cubic lattice of beads (d = 5 um, eps = 1 - pi/6) fills the bottom
+# of a 40 x 40 x 120 um column of 10 um cells. The steady superficial
+# velocity at the medium must be the Ruth law (S16) with the Kozeny-Carman
+# permeability (S17) of the lattice,
+#     v = dp / (eta (R_m + h / P_c)),  P_c = d^2 eps^3 / (36 k0 tau^2 (1 - eps)^2),
+# within 1 %, for bed heights of 1, 2 and 4 cells and R_m = 1e8 and 1e9 1/m,
+# with a given tortuosity (1.3) and with the path tortuosity of the cake
+# analysis (1 for the lattice). What remains is the inertia of the inflow
+# into the bed, rho v^2 (1/eps - 1) (D15): with it, v must agree to 1e-8.
+# The pressure drop across the column must be eta v h / P_c within 1 %.
+# Every step conserves the exchanged momentum to 1e-12 and keeps the
+# continuity error below 1e-9.
+. "$MAGFILTFOAM_DIR/tests/cases/cfd3DTestFunctions"
+
+printf '%-5s %-6s %-13s %-14s %-14s %-11s %-11s %-11s\n' \
+    h_um R_m tortuosity v_cfd3D v_Ruth error error_inertia dp_error
+for case in "10 1e8 1.3" "20 1e8 1.3" "40 1e8 1.3" "10 1e9 1.3" "40 1e9 1.3" "20 1e8 cakeAnalysis"; do
+    set -- $case
+    h=$1; Rm=$2; tau=$3
+    tauValue=$tau; [ "$tau" = cakeAnalysis ] && tauValue=1
+    dir="bed_${h}um_${Rm}_${tau}"
+    bedCase "$dir" 4 12 120 $((h / 5)) "$Rm" "$tau"
+    table="$dir/postProcessing/cfd3D/0/flow.dat"
+    plain=$(awk -v h="${h}e-6" -v Rm="$Rm" -v tau="$tauValue" '!/^#/ { v = $2; dpc = $6 }
+        END { pi = atan2(0, -1); d = 5e-6; e = 1 - pi / 6;
+              Pc = d * d * e^3 / (36 * 2.5 * tau * tau * (1 - e)^2);
+              vr = 60000 / (1e-3 * (Rm + h / Pc)); dpr = 1e-3 * v * h / Pc;
+              printf "%.10g %.10g %.3e %.3e", v, vr, (v - vr) / vr, (dpc - dpr) / dpr }' "$table")
+    set -- $plain $(ruthError "$table" "${h}e-6" "$Rm" "$tauValue")
+    printf '%-5s %-6s %-13s %-14s %-14s %-11s %-11s %-11s\n' "$h" "$Rm" "$tau" $1 $2 $3 $7 $4
+    check "$dir: superficial velocity is the Ruth law within 1%" \
+        awk -v e="$3" 'BEGIN { exit !(e < 0.01 && e > -0.01) }'
+    check "$dir: with the inflow inertia to 1e-8" \
+        awk -v e="$7" 'BEGIN { exit !(e < 1e-8 && e > -1e-8) }'
+    check "$dir: column pressure drop is eta v h / P_c within 1%" \
+        awk -v e="$4" 'BEGIN { exit !(e < 0.01 && e > -0.01) }'
+    checkBalances "$table" 1e-12 1e-9
+done
+check "path tortuosity of the lattice is 1" \
+    awk '!/^#/ { t = $10 } END { exit !(t == 1) }' bed_20um_1e8_cakeAnalysis/postProcessing/cfd3D/0/flow.dat
