@@ -22,17 +22,24 @@ namespace functionObjects
 namespace
 {
 
-// Filtrate velocity of a written time (ruth1D), 0 when there is none.
+// Filtrate velocity of a written time (the state of ruth1D or cfd3D), 0
+// when there is none.
 Foam::scalar writtenFiltrateVelocity(const Foam::fvMesh& mesh)
 {
     using namespace Foam;
-    IOobject io
-    (
-        "ruth1D", mesh.time().timeName(), "uniform", mesh.time(),
-        IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
-    );
-    if (!io.typeHeaderOk<IOdictionary>(true)) return 0;
-    return IOdictionary(io).getOrDefault<scalar>("filtrateVelocity", 0);
+    for (const word model : {"ruth1D", "cfd3D"})
+    {
+        IOobject io
+        (
+            model, mesh.time().timeName(), "uniform", mesh.time(),
+            IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+        );
+        if (io.typeHeaderOk<IOdictionary>(true))
+        {
+            return IOdictionary(io).getOrDefault<scalar>("filtrateVelocity", 0);
+        }
+    }
+    return 0;
 }
 
 } // End anonymous namespace
