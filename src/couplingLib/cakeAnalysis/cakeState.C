@@ -5,24 +5,27 @@
 
 Foam::meshVoxels::meshVoxels(const fvMesh& mesh, const magDEM::Domain& domain)
 {
-    // edge lengths from the first cell's bounding box
+    // edge lengths from the first cell's bounding box; bounds and cell count
+    // of the whole mesh, so that a decomposed mesh maps its cells into the
+    // one grid of the whole case
     const boundBox cellBox(mesh.points(), mesh.cellPoints()[0], false);
     const vector edge = cellBox.span();
-    const vector length = mesh.bounds().span();
+    const boundBox& bb = mesh.bounds();
+    const vector length = bb.span();
     std::array<magDEM::Index, 3> count;
     for (direction a = 0; a < 3; ++a)
     {
         count[a] = label(std::round(length[a]/edge[a]));
     }
-    if (count[0]*count[1]*count[2] != mesh.nCells())
+    const label meshCells = returnReduce(mesh.nCells(), sumOp<label>());
+    if (count[0]*count[1]*count[2] != meshCells)
     {
         FatalErrorInFunction
             << "The cake analysis needs a uniform Cartesian mesh (blockMesh, one"
-            << " block, no grading): " << mesh.nCells() << " cells, but the first"
+            << " block, no grading): " << meshCells << " cells, but the first"
             << " cell's edges " << edge << " give " << count[0] << " x " << count[1]
             << " x " << count[2] << exit(FatalError);
     }
-    const boundBox& bb = mesh.bounds();
     grid_ = magDEM::VoxelGrid::make
     (
         magDEM::Vec3(bb.min().x(), bb.min().y(), bb.min().z()),

@@ -35,8 +35,10 @@ struct cakeState
     scalar layerHeight = 0;        // edge of a voxel layer [m]
 };
 
-//- The case mesh as magDEM's voxel grid, and the mesh cell of every voxel.
-//  Fatal error unless the mesh is a uniform Cartesian block.
+//- The case mesh as magDEM's voxel grid, and the mesh cell of every voxel:
+//  the grid covers the whole case; in a parallel run the voxels of the
+//  other processors' cells map to -1. Fatal error unless the mesh is a
+//  uniform Cartesian block.
 class meshVoxels
 {
     magDEM::VoxelGrid grid_;

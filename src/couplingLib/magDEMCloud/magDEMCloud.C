@@ -59,9 +59,15 @@ Foam::magDEMCloud::magDEMCloud
     (
         IOobject("magDEMCloud", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE)
     ),
-    mesh_(mesh),
-    writer_(mesh.time().path()/"VTK", "particles")
+    mesh_(mesh)
 {
+    if (Pstream::master())
+    {
+        writer_ = std::make_unique<magDEM::VtkSeriesWriter>
+        (
+            mesh.time().globalPath()/"VTK", "particles"
+        );
+    }
     magDEM::SceneSettings settings = magDEMInput::readSceneSettings(dict, mesh);
     settings.auditLiquidSpeed = liquidSpeed;
 
@@ -74,11 +80,11 @@ Foam::magDEMCloud::magDEMCloud
         {
             particles = magDEM::readParticleState(restart, settings.solidDensity);
         });
-        writer_.resume(mesh.time().value());
+        if (writer_) writer_->resume(mesh.time().value());
     }
     else
     {
-        particles = magDEMInput::readInitialParticles(dict, settings, mesh.time().path());
+        particles = magDEMInput::readInitialParticles(dict, settings, mesh.time().globalPath());
     }
     // particles/frozen: every particle held fixed (a prescribed bed)
     if (dict.subOrEmptyDict("particles").getOrDefault<Switch>("frozen", false))
@@ -128,7 +134,7 @@ void Foam::magDEMCloud::writeParticles()
     mkDir(state.path());
     guarded("writing the particles", [&]
     {
-        writer_.write(simulation_->particles(), mesh_.time().value());
+        if (writer_) writer_->write(simulation_->particles(), mesh_.time().value());
         magDEM::writeParticleState(state, simulation_->particles());
     });
 }

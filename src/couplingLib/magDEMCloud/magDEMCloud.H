@@ -45,7 +45,9 @@ class magDEMCloud
 {
     const fvMesh& mesh_;
     std::unique_ptr<magDEM::Simulation> simulation_;
-    magDEM::VtkSeriesWriter writer_;
+    //- The VTK series of the whole case, written by the master processor
+    //  (every processor holds all the particles; doc/ARCHITECTURE.md)
+    std::unique_ptr<magDEM::VtkSeriesWriter> writer_;
     std::unique_ptr<meshVoxels> voxels_;
     scalar liquidSpeed_ = 0;
 

@@ -1,6 +1,7 @@
 #include "readMagDEMSettings.H"
 #include "dictionaryChecks.H"
 #include "cyclicPolyPatch.H"
+#include "processorCyclicPolyPatch.H"
 #include "Switch.H"
 
 #include "magDEM/integrators/Integrator.hpp"
@@ -25,20 +26,27 @@ wordList toWordList(const std::vector<std::string>& names)
     return words;
 }
 
-// Periodic axes: a cyclic patch whose normal is along x (or y).
+// Periodic axes: a cyclic patch whose normal is along x (or y). In a
+// decomposed case the faces of a cyclic patch may all have become
+// processorCyclic faces, on some processors or on none: both kinds count,
+// and the normals are reduced over the processors.
 void readDomain(const fvMesh& mesh, magDEM::Domain& domain)
 {
     const boundBox& bb = mesh.bounds();
     domain.lo = toVec3(bb.min());
     domain.hi = toVec3(bb.max());
-    domain.periodicX = domain.periodicY = false;
+    vector periodicNormals = Zero;  // largest |normal| component of such patches
     for (const polyPatch& patch : mesh.boundaryMesh())
     {
-        if (!isA<cyclicPolyPatch>(patch) || patch.empty()) continue;
-        const vector n = patch.faceAreas()[0]/mag(patch.faceAreas()[0]);
-        if (mag(n.x()) > 0.99) domain.periodicX = true;
-        if (mag(n.y()) > 0.99) domain.periodicY = true;
+        const bool periodic =
+            isA<cyclicPolyPatch>(patch) || isA<processorCyclicPolyPatch>(patch);
+        if (!periodic || patch.empty()) continue;
+        const vector n = cmptMag(patch.faceAreas()[0]/mag(patch.faceAreas()[0]));
+        periodicNormals = max(periodicNormals, n);
     }
+    reduce(periodicNormals, maxOp<vector>());
+    domain.periodicX = periodicNormals.x() > 0.99;
+    domain.periodicY = periodicNormals.y() > 0.99;
 }
 
 void readForceModels(const dictionary& dict, magDEM::ModelSelection& m)

@@ -89,7 +89,8 @@ bool Foam::functionObjects::cakeAnalysis::read(const dictionary& dict)
 
 void Foam::functionObjects::cakeAnalysis::openTables()
 {
-    const fileName dir(time_.path()/"postProcessing"/name()/time_.timeName());
+    if (!Pstream::master()) return;
+    const fileName dir(time_.globalPath()/"postProcessing"/name()/time_.timeName());
     mkDir(dir);
     cakeTable_.reset(new OFstream(dir/"cake.dat"));
     cakeTable_()
@@ -101,6 +102,40 @@ void Foam::functionObjects::cakeAnalysis::openTables()
     sizeTable_.reset(new OFstream(dir/"agglomerateSizes.dat"));
     sizeTable_() << "# time_s particlesPerAgglomerate agglomerates" << nl;
     for (OFstream* os : {&cakeTable_(), &profileTable_(), &sizeTable_()}) os->precision(10);
+}
+
+
+void Foam::functionObjects::cakeAnalysis::appendRows
+(
+    const Foam::cakeState& state,
+    const magDEM::CakeProperties& cake,
+    const magDEM::Agglomerates& groups,
+    scalar liquidSpeed,
+    scalar structuring
+)
+{
+    const scalar t = time_.value();
+    const magDEM::VoxelGrid& grid = voxels_->grid();
+    cakeTable_()
+        << t << ' ' << state.height << ' ' << state.porosity << ' ' << state.tortuosity << ' '
+        << state.specificResistance << ' ' << state.resistance << ' ' << liquidSpeed << ' '
+        << structuring << ' ' << groups.count << ' ' << groups.numberMeanSize << ' '
+        << groups.particleMeanSize << ' ' << groups.largest << endl;
+    forAll(cake.geometry.layerPorosity, k)
+    {
+        profileTable_()
+            << t << ' ' << grid.lo.z() + (k + 0.5)*grid.edge.z() << ' '
+            << cake.geometry.layerPorosity[k] << nl;
+    }
+    profileTable_().flush();
+    forAll(groups.histogram, size)
+    {
+        if (groups.histogram[size] > 0)
+        {
+            sizeTable_() << t << ' ' << size << ' ' << groups.histogram[size] << nl;
+        }
+    }
+    sizeTable_().flush();
 }
 
 
@@ -136,7 +171,8 @@ bool Foam::functionObjects::cakeAnalysis::execute()
     const std::vector<double> eps = magDEM::porosityPerCell(particles, grid);
     forAll(voxels_->meshCellOfVoxel(), v)
     {
-        porosity_[voxels_->meshCellOfVoxel()[v]] = eps[v];
+        const label celli = voxels_->meshCellOfVoxel()[v];
+        if (celli >= 0) porosity_[celli] = eps[v];
     }
     porosity_.correctBoundaryConditions();
 
@@ -155,27 +191,7 @@ bool Foam::functionObjects::cakeAnalysis::execute()
         )
       : std::numeric_limits<scalar>::infinity();
 
-    const scalar t = time_.value();
-    cakeTable_()
-        << t << ' ' << state.height << ' ' << state.porosity << ' ' << state.tortuosity << ' '
-        << state.specificResistance << ' ' << state.resistance << ' ' << liquidSpeed << ' '
-        << structuring << ' ' << groups.count << ' ' << groups.numberMeanSize << ' '
-        << groups.particleMeanSize << ' ' << groups.largest << endl;
-    forAll(cake.geometry.layerPorosity, k)
-    {
-        profileTable_()
-            << t << ' ' << grid.lo.z() + (k + 0.5)*grid.edge.z() << ' '
-            << cake.geometry.layerPorosity[k] << nl;
-    }
-    profileTable_().flush();
-    forAll(groups.histogram, size)
-    {
-        if (groups.histogram[size] > 0)
-        {
-            sizeTable_() << t << ' ' << size << ' ' << groups.histogram[size] << nl;
-        }
-    }
-    sizeTable_().flush();
+    if (Pstream::master()) appendRows(state, cake, groups, liquidSpeed, structuring);
 
     Info<< type() << ' ' << name() << ": h_c = " << state.height << " m, eps = "
         << state.porosity << ", tau = " << state.tortuosity << ", r_c = "

@@ -56,6 +56,7 @@ namespace Foam
 {
 
 class meshVoxels;
+struct cakeState;
 
 namespace functionObjects
 {
@@ -73,7 +74,18 @@ class cakeAnalysis
     autoPtr<OFstream> profileTable_;
     autoPtr<OFstream> sizeTable_;
 
+    //- The tables, on the master processor only
     void openTables();
+
+    //- One time's rows of the three tables
+    void appendRows
+    (
+        const Foam::cakeState& state,
+        const magDEM::CakeProperties& cake,
+        const magDEM::Agglomerates& groups,
+        scalar liquidSpeed,
+        scalar structuring
+    );
 
 public:
 
