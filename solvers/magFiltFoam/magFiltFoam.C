@@ -40,8 +40,7 @@ int main(int argc, char *argv[])
         Info<< "Time = " << runTime.timeName() << nl << endl;
 
         // the liquid first (from the current cake), then the particles
-        flow->evolve(particles, runTime.deltaTValue());
-        particles.evolve(runTime.deltaTValue());
+        flow->advance(particles, runTime.deltaTValue());
         particles.report();
 
         const bool lastStep = flow->finished();
@@ -63,6 +62,7 @@ int main(int argc, char *argv[])
         runTime.printExecutionTime(Info);
     }
 
+    flow->reportCost();
     Info<< "End\n" << endl;
 
     return 0;

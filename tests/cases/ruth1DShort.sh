@@ -30,3 +30,21 @@ check "postProcess runs the cake analysis" test -f postProcessing/cake/0.001/cak
 check "postProcess row equals the run's" test \
     "$(awk '$1 == 0.001' cake.run/0/cake.dat)" = "$(awk '$1 == 0.001' postProcessing/cake/0.001/cake.dat)"
 check "porosity field written" grep -q 'internalField   nonuniform' 0.001/porosity
+
+# A restart continues the liquid column of the written time: its first step
+# drains from the written surface and filtrate volume (liquidColumn).
+mkdir restart
+cp -r constant system 0.001 restart/
+cd restart
+setEntry system/controlDict startFrom latestTime
+setEntry system/controlDict endTime 0.0012
+magFiltFoam > log.restart 2>&1
+check "restart reads the liquid column" logHas log.restart 'ruth1D: continuing with the liquid surface at'
+# the state's entries with all their digits
+stateEntry() { sed -n "s/^$1 *\([^;]*\);/\1/p" 0.001/uniform/ruth1D; }
+V0=$(stateEntry filtrateVolume)
+z0=$(stateEntry liquidSurface)
+check "restart drains from the written column" awk -v V0="$V0" -v z0="$z0" '!/^#/ && !done {
+    V = V0 + $2 * 1.6e-9 * 1e-4; z = z0 - $2 * 1e-4; done = 1
+    if (V - $3 > 1e-8 * V || $3 - V > 1e-8 * V || z - $4 > 1e-12 || $4 - z > 1e-12) bad = 1 }
+    END { exit bad || !done }' postProcessing/ruth1D/0.001/filtration.dat

@@ -5,7 +5,6 @@
 #include "addToRunTimeSelectionTable.H"
 #include "fixedValueFvPatchFields.H"
 #include "zeroGradientFvPatchFields.H"
-#include "IOdictionary.H"
 #include "fvc.H"
 #include "fvm.H"
 #include "fvMatrices.H"
@@ -21,8 +20,6 @@ namespace flowModels
 
 namespace
 {
-
-const Foam::word stateName("cfd3D");
 
 // 'cakeAnalysis' (true) or a number >= 1 (false, value in tau)
 bool readTortuosity(const Foam::dictionary& dict, Foam::scalar& tau)
@@ -66,6 +63,15 @@ Foam::label patchOf(const Foam::fvMesh& mesh, const Foam::dictionary& dict, cons
     return patchi;
 }
 
+// liquidSurface: descending (batch filter) or fixed (a full column)
+bool surfaceDescends(const Foam::dictionary& props)
+{
+    return Foam::magDEMInput::checkedWord
+    (
+        props, "liquidSurface", {"descending", "fixed"}, "descending"
+    ) == "descending";
+}
+
 bool differs(Foam::scalar a, Foam::scalar b)
 {
     return Foam::mag(a - b) > 1e-12*Foam::max(Foam::mag(a), Foam::mag(b));
@@ -89,7 +95,6 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     kozenyConstant_(2.5),
     minFluidFraction_(0.1),
     analysisInterval_(1e-4),
-    descendingSurface_(true),
     analysisDict_(dict.subOrEmptyDict("cakeAnalysisProps")),
     topPatch_(-1),
     mediumPatch_(-1),
@@ -156,9 +161,7 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     dragToParticles_(true),
     firstStep_(true),
     epsOfStartTime_(false),
-    filterArea_(0),
-    surfaceHeight_(mesh.bounds().max().z()),
-    filtrateVolume_(0),
+    column_(mesh, typeName, surfaceDescends(dict.subOrEmptyDict("cfd3DProps"))),
     velocity_(0),
     lastAnalysisTime_(-GREAT),
     finished_(false),
@@ -167,7 +170,10 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     sourceOnLiquid_(Zero),
     continuityError_(0),
     relativeContinuityError_(0),
-    hydraulicTortuosity_(1)
+    hydraulicTortuosity_(1),
+    mappingStage_(cost_.add("mapping")),
+    solveStage_(cost_.add("solve")),
+    analysisStage_(cost_.add("analysis"))
 {
     using namespace magDEMInput;
     if (!dict.isDict("cfd3DProps"))
@@ -186,8 +192,6 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     tortuosity_ = tortuositySetting_;
     minFluidFraction_ = checkedScalar(props, "minFluidFraction", 1e-3, 0.9, minFluidFraction_);
     analysisInterval_ = checkedScalar(props, "analysisInterval", 0, 1e3, analysisInterval_);
-    descendingSurface_ =
-        checkedWord(props, "liquidSurface", {"descending", "fixed"}, "descending") == "descending";
     topPatch_ = patchOf(mesh, props, "topPatch", "top");
     mediumPatch_ = patchOf(mesh, props, "mediumPatch", "filterMedium");
 
@@ -203,8 +207,6 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     }
     kozenyConstant_ = readCakeSettings(analysisDict_).kozenyConstant;
 
-    const boundBox& bb = mesh.bounds();
-    filterArea_ = (bb.max().x() - bb.min().x())*(bb.max().y() - bb.min().y());
     velocity_ = characteristicSpeed();
 
     setPressureBoundaries();
@@ -218,21 +220,6 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     ).typeHeaderOk<volScalarField>(true);
     eps_.oldTime();
     phi_.oldTime();
-
-    // restart: the liquid surface and filtrate volume of the start time
-    IOobject stateIO
-    (
-        stateName, mesh.time().timeName(), "uniform", mesh.time(),
-        IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
-    );
-    if (stateIO.typeHeaderOk<IOdictionary>(true))
-    {
-        const IOdictionary state(stateIO);
-        surfaceHeight_ = state.get<scalar>("liquidSurface");
-        filtrateVolume_ = state.get<scalar>("filtrateVolume");
-        Info<< "cfd3D: continuing with the liquid surface at " << surfaceHeight_
-            << " m and filtrate volume " << filtrateVolume_ << " m^3" << endl;
-    }
 
     const fileName dir(mesh.time().path()/"postProcessing"/"cfd3D"/mesh.time().timeName());
     mkDir(dir);
@@ -252,7 +239,7 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     Info<< ", tortuosity ";
     if (tortuosityFromCake_) Info<< "from the cake analysis";
     else Info<< tortuositySetting_;
-    Info<< ", liquid surface " << (descendingSurface_ ? "descending" : "fixed")
+    Info<< ", liquid surface " << (column_.descending() ? "descending" : "fixed")
         << ", clean-medium velocity " << characteristicSpeed() << " m/s" << endl;
 }
 
@@ -342,7 +329,7 @@ void Foam::flowModels::cfd3D::evolve(magDEMCloud& cloud, scalar deltaT)
 {
     if (mesh_.time().value() - lastAnalysisTime_ >= analysisInterval_ - SMALL*deltaT)
     {
-        analyse(cloud);
+        cost_.time(analysisStage_, [&] { analyse(cloud); });
     }
 
     if (firstStep_)
@@ -356,7 +343,7 @@ void Foam::flowModels::cfd3D::evolve(magDEMCloud& cloud, scalar deltaT)
         }
     }
 
-    particlesToCells(cloud);
+    cost_.time(mappingStage_, [&] { particlesToCells(cloud); });
     if (firstStep_ && !epsOfStartTime_)
     {
         // a new run: no d(eps)/dt in the first step
@@ -365,21 +352,15 @@ void Foam::flowModels::cfd3D::evolve(magDEMCloud& cloud, scalar deltaT)
     }
     firstStep_ = false;
 
-    solveFlow();
-    cellsToParticles(cloud);
-    diagnose(cloud);
+    cost_.time(solveStage_, [&] { solveFlow(); });
+    cost_.time(mappingStage_, [&] { cellsToParticles(cloud); });
+    cost_.time(analysisStage_, [&] { diagnose(cloud); });
 
-    if (descendingSurface_)
-    {
-        // the surface descends steadily through the DEM substeps of this step
-        cloud.simulation().setLiquidSurface(surfaceHeight_, -velocity_);
-        surfaceHeight_ -= velocity_*deltaT;
-    }
-    filtrateVolume_ += velocity_*filterArea_*deltaT;
+    column_.drain(cloud, velocity_, deltaT);
     writeRow();
 
     // batch filter: the liquid is gone when the surface reaches the cake
-    finished_ = descendingSurface_ && surfaceHeight_ <= cake_.height + cake_.layerHeight;
+    finished_ = column_.drainedTo(cake_);
 }
 
 
@@ -476,8 +457,8 @@ void Foam::flowModels::cfd3D::writeRow()
         mag(dragOnParticles_ + sourceOnLiquid_)/max(mag(dragOnParticles_), VSMALL);
 
     table_()
-        << mesh_.time().value() << ' ' << velocity_ << ' ' << filtrateVolume_ << ' '
-        << surfaceHeight_ << ' ' << density_*(pTop - pOut) << ' '
+        << mesh_.time().value() << ' ' << velocity_ << ' ' << column_.filtrateVolume() << ' '
+        << column_.surfaceHeight() << ' ' << density_*(pTop - pOut) << ' '
         << density_*(pTop - pMedium) << ' ' << density_*(pMedium - pOut) << ' '
         << cake_.height << ' ' << cake_.porosity << ' ' << cake_.tortuosity << ' '
         << hydraulicTortuosity_ << ' ' << ruth << ' ' << dragOnParticles_.z() << ' '
@@ -493,20 +474,6 @@ void Foam::flowModels::cfd3D::writeRow()
 
 void Foam::flowModels::cfd3D::write() const
 {
-    IOdictionary state
-    (
-        IOobject
-        (
-            stateName, mesh_.time().timeName(), "uniform", mesh_.time(),
-            IOobject::NO_READ, IOobject::NO_WRITE, false
-        )
-    );
-    state.add("liquidSurface", surfaceHeight_);
-    state.add("filtrateVolume", filtrateVolume_);
-    state.add("filtrateVelocity", velocity_);
-    const unsigned precision = IOstream::defaultPrecision();
-    IOstream::defaultPrecision(17);
-    state.regIOobject::write();
-    IOstream::defaultPrecision(precision);
+    column_.write(velocity_);
     table_().flush();
 }

@@ -32,7 +32,9 @@ Description
     superficial velocity at the medium, the filtrate volume, the pressure
     drops, the cake, the path and hydraulic tortuosities, the Ruth velocity
     of the analysed cake, the momentum exchange balance and the continuity
-    error.
+    error; timing.dat beside it the wall time of the DEM, the mapping
+    (particlesToCells, cellsToParticles), the liquid solve (UEqn, pEqn) and
+    the analysis (cake analysis, diagnostics), cumulated.
 
 Usage
     \verbatim
@@ -79,6 +81,7 @@ SourceFiles
 #include "OFstream.H"
 #include "cakeState.H"
 #include "particleCellWeights.H"
+#include "liquidColumn.H"
 
 #include <vector>
 
@@ -105,7 +108,6 @@ class cfd3D
         scalar kozenyConstant_;
         scalar minFluidFraction_;
         scalar analysisInterval_;
-        bool descendingSurface_;
         dictionary analysisDict_;
         label topPatch_;
         label mediumPatch_;
@@ -133,9 +135,7 @@ class cfd3D
 
     // Filtration state
 
-        scalar filterArea_;
-        scalar surfaceHeight_;
-        scalar filtrateVolume_;
+        liquidColumn column_;
         scalar velocity_;             // superficial velocity at the medium
         scalar lastAnalysisTime_;
         bool finished_;
@@ -150,6 +150,12 @@ class cfd3D
         scalar hydraulicTortuosity_;
 
         mutable autoPtr<OFstream> table_;
+
+    // Stages of the wall-time split (timing.dat)
+
+        label mappingStage_;          // particles <-> cells
+        label solveStage_;            // UEqn, pEqn
+        label analysisStage_;         // cake analysis, diagnostics
 
 
     // Private member functions

@@ -1,4 +1,5 @@
 #include "flowModel.H"
+#include "magDEMCloud.H"
 
 namespace Foam
 {
@@ -8,9 +9,13 @@ namespace Foam
 
 Foam::flowModel::flowModel(const fvMesh& mesh, const dictionary& dict)
 :
+    demStage_(-1),
+    startTimeName_(mesh.time().timeName()),
     mesh_(mesh),
     dict_(dict)
-{}
+{
+    demStage_ = cost_.add("DEM");
+}
 
 Foam::autoPtr<Foam::flowModel> Foam::flowModel::New
 (
@@ -36,4 +41,44 @@ Foam::autoPtr<Foam::flowModel> Foam::flowModel::New
     }
 
     return autoPtr<flowModel>(cstrIter()(mesh, dict));
+}
+
+
+void Foam::flowModel::advance(magDEMCloud& cloud, scalar deltaT)
+{
+    evolve(cloud, deltaT);
+    cost_.time(demStage_, [&] { cloud.evolve(deltaT); });
+    writeCostRow();
+}
+
+
+void Foam::flowModel::writeCostRow()
+{
+    if (!costTable_.valid())
+    {
+        // opened at the first step: the stages of the model are known then
+        const fileName dir(mesh_.time().path()/"postProcessing"/type()/startTimeName_);
+        mkDir(dir);
+        costTable_.reset(new OFstream(dir/"timing.dat"));
+        costTable_() << "# wall time cumulated since the start, s" << nl << "# time_s";
+        for (label stage = 0; stage < cost_.size(); ++stage)
+        {
+            costTable_() << ' ' << cost_.name(stage) << "_s";
+        }
+        costTable_() << " total_s" << nl;
+    }
+    costTable_() << mesh_.time().value();
+    for (label stage = 0; stage < cost_.size(); ++stage)
+    {
+        costTable_() << ' ' << cost_.seconds(stage);
+    }
+    costTable_() << ' ' << cost_.total() << endl;
+}
+
+
+void Foam::flowModel::reportCost() const
+{
+    Info<< "Wall time of the coupling steps (" << type() << "): ";
+    cost_.summarise(Info);
+    Info<< endl;
 }

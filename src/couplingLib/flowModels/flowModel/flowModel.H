@@ -12,6 +12,12 @@ Description
 
     Selected by the entry \c flowModel of constant/magDEMProperties.
 
+    advance() is one coupling step: the model's evolve(), then the DEM. The
+    wall time of its stages (DEM, and those the model adds: e.g. mapping
+    and liquid solve) is cumulated and written per step to
+    postProcessing/<model>/<startTime>/timing.dat; reportCost() prints
+    the split at the end of the run.
+
 Usage
     \verbatim
     flowModel   none;
@@ -30,6 +36,8 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
+#include "OFstream.H"
+#include "stageWallTimes.H"
 
 namespace Foam
 {
@@ -38,10 +46,20 @@ class magDEMCloud;
 
 class flowModel
 {
+    label demStage_;
+    const word startTimeName_;
+    autoPtr<OFstream> costTable_;
+
+    //- One row of timing.dat: the cumulated wall time of every stage
+    void writeCostRow();
+
 protected:
 
     const fvMesh& mesh_;
     const dictionary& dict_;
+
+    //- Wall time of the coupling step's stages; a model adds its own
+    stageWallTimes cost_;
 
 public:
 
@@ -71,6 +89,13 @@ public:
     //- Advance the liquid over deltaT: set the liquid velocity the
     //  particles feel and move the liquid surface
     virtual void evolve(magDEMCloud& cloud, scalar deltaT) = 0;
+
+    //- One coupling step: the liquid (from the current cake), then the
+    //  particles over deltaT; the wall times go to timing.dat
+    void advance(magDEMCloud& cloud, scalar deltaT);
+
+    //- The wall-time split of the run so far, one line to Info
+    void reportCost() const;
 
     //- True when the run has nothing left to do (e.g. no liquid left)
     virtual bool finished() const { return false; }

@@ -15,7 +15,9 @@ Description
     batch (Nutsche) filter descends with the filtrate, dz_s/dt = -v; the run
     ends when the surface reaches the cake. The filtrate volume
     V(t) = A int v dt and v(t) are written to
-    postProcessing/ruth1D/<startTime>/filtration.dat.
+    postProcessing/ruth1D/<startTime>/filtration.dat (liquidColumn.H), the
+    wall time of the DEM and of the flow model (cake analysis and Ruth law)
+    to timing.dat beside it.
 
 Usage
     \verbatim
@@ -40,6 +42,7 @@ SourceFiles
 #include "flowModel.H"
 #include "OFstream.H"
 #include "cakeState.H"
+#include "liquidColumn.H"
 
 namespace Foam
 {
@@ -56,15 +59,16 @@ class ruth1D
     scalar analysisInterval_;
     dictionary analysisDict_;
 
-    scalar filterArea_;
-    scalar surfaceHeight_;
-    scalar filtrateVolume_;
+    liquidColumn column_;
     scalar velocity_;
     scalar lastAnalysisTime_;
     bool finished_;
     cakeState cake_;
 
     mutable autoPtr<OFstream> table_;
+
+    // Stages of the wall-time split
+    label flowStage_;
 
     void analyse(const magDEMCloud& cloud);
     void writeRow();

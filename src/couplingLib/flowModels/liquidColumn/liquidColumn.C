@@ -1,0 +1,73 @@
+#include "liquidColumn.H"
+#include "magDEMCloud.H"
+#include "IOdictionary.H"
+
+Foam::liquidColumn::liquidColumn
+(
+    const fvMesh& mesh,
+    const word& stateName,
+    bool descending
+)
+:
+    time_(mesh.time()),
+    stateName_(stateName),
+    descending_(descending),
+    filterArea_(0),
+    surfaceHeight_(mesh.bounds().max().z()),
+    filtrateVolume_(0)
+{
+    const boundBox& bb = mesh.bounds();
+    filterArea_ = (bb.max().x() - bb.min().x())*(bb.max().y() - bb.min().y());
+
+    IOobject stateIO
+    (
+        stateName_, time_.timeName(), "uniform", time_,
+        IOobject::READ_IF_PRESENT, IOobject::NO_WRITE, false
+    );
+    if (stateIO.typeHeaderOk<IOdictionary>(true))
+    {
+        const IOdictionary state(stateIO);
+        surfaceHeight_ = state.get<scalar>("liquidSurface");
+        filtrateVolume_ = state.get<scalar>("filtrateVolume");
+        Info<< stateName_ << ": continuing with the liquid surface at " << surfaceHeight_
+            << " m and filtrate volume " << filtrateVolume_ << " m^3" << endl;
+    }
+}
+
+
+void Foam::liquidColumn::drain(magDEMCloud& cloud, scalar velocity, scalar deltaT)
+{
+    if (descending_)
+    {
+        cloud.simulation().setLiquidSurface(surfaceHeight_, -velocity);
+        surfaceHeight_ -= velocity*deltaT;
+    }
+    filtrateVolume_ += velocity*filterArea_*deltaT;
+}
+
+
+bool Foam::liquidColumn::drainedTo(const cakeState& cake) const
+{
+    return descending_ && surfaceHeight_ <= cake.height + cake.layerHeight;
+}
+
+
+void Foam::liquidColumn::write(scalar velocity) const
+{
+    IOdictionary state
+    (
+        IOobject
+        (
+            stateName_, time_.timeName(), "uniform", time_,
+            IOobject::NO_READ, IOobject::NO_WRITE, false
+        )
+    );
+    state.add("liquidSurface", surfaceHeight_);
+    state.add("filtrateVolume", filtrateVolume_);
+    state.add("filtrateVelocity", velocity);
+    // all digits: a restart continues from exactly this surface and volume
+    const unsigned precision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(17);
+    state.regIOobject::write();
+    IOstream::defaultPrecision(precision);
+}

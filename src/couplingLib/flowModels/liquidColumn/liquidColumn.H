@@ -1,0 +1,70 @@
+/*---------------------------------------------------------------------------*\
+  magFiltFoam: magnetic-field-enhanced cake filtration, CFD-DEM on OpenFOAM
+-------------------------------------------------------------------------------
+Class
+    Foam::liquidColumn
+
+Description
+    The liquid column of a batch (Nutsche) filter, shared by the flow models
+    ruth1D and cfd3D (doc/theory/filtration.md):
+
+    - the filtrate volume V(t) = A int v dt, A the filter area (the lateral
+      extent of the mesh), v the superficial filtrate velocity;
+    - the liquid surface z_s, from the top of the mesh, descending with the
+      filtrate, dz_s/dt = -v (or fixed: a full column fed with clear liquid);
+      it is the particles' top wall, moving through the DEM substeps.
+
+    Restart: the surface and the filtrate volume are read from
+    <startTime>/uniform/<model> when present, and written there with all
+    digits at every write time (with the filtrate velocity of the step).
+
+SourceFiles
+    liquidColumn.C
+
+\*---------------------------------------------------------------------------*/
+
+#ifndef liquidColumn_H
+#define liquidColumn_H
+
+#include "fvMesh.H"
+#include "cakeState.H"
+
+namespace Foam
+{
+
+class magDEMCloud;
+
+class liquidColumn
+{
+    const Time& time_;
+    const word stateName_;       // uniform/<stateName_>
+    const bool descending_;
+    scalar filterArea_;          // m^2
+    scalar surfaceHeight_;       // m
+    scalar filtrateVolume_;      // m^3
+
+public:
+
+    //- The column of the mesh, continued from uniform/<stateName> of the
+    //  start time if present
+    liquidColumn(const fvMesh& mesh, const word& stateName, bool descending);
+
+    scalar filterArea() const { return filterArea_; }
+    scalar surfaceHeight() const { return surfaceHeight_; }
+    scalar filtrateVolume() const { return filtrateVolume_; }
+    bool descending() const { return descending_; }
+
+    //- Filtrate at the superficial velocity over deltaT; a descending
+    //  surface moves steadily through the DEM substeps of the step
+    void drain(magDEMCloud& cloud, scalar velocity, scalar deltaT);
+
+    //- True when a descending surface has reached the cake: no liquid left
+    bool drainedTo(const cakeState& cake) const;
+
+    //- The state of the current time in uniform/<stateName>
+    void write(scalar velocity) const;
+};
+
+} // End namespace Foam
+
+#endif
