@@ -4,27 +4,24 @@ against time, from postProcessing/ruth1D/<startTime>/filtration.dat.
 
 Usage: plotFiltration.py [case directory] [output.png]
 """
-import glob
+import os
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
-
-def read_table(case):
-    files = sorted(glob.glob(f"{case}/postProcessing/ruth1D/*/filtration.dat"))
-    if not files:
-        sys.exit(f"no postProcessing/ruth1D/*/filtration.dat in {case}")
-    return np.vstack([np.loadtxt(f, ndmin=2) for f in files])
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from postProcessingTables import read_table  # noqa: E402
 
 
 def main():
     case = sys.argv[1] if len(sys.argv) > 1 else "."
     out = sys.argv[2] if len(sys.argv) > 2 else f"{case}/filtration.png"
-    t, v, V, zs, hc = read_table(case)[:, :5].T
+    table = read_table(case, "ruth1D", "filtration.dat")
+    t, v, V = table["time_s"], table["filtrateVelocity_m_per_s"], table["filtrateVolume_m3"]
+    zs, hc = table["liquidSurface_m"], table["cakeHeight_m"]
     fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
     axes[0].plot(t * 1e3, v)
     axes[0].set_ylabel("filtrate velocity v∞ [m/s]")

@@ -5,30 +5,27 @@ and the tortuosities, from postProcessing/cfd3D/<startTime>/flow.dat.
 
 Usage: plotFlow.py [case directory] [output.png]
 """
-import glob
+import os
 import sys
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
 
-
-def read_table(case):
-    files = sorted(glob.glob(f"{case}/postProcessing/cfd3D/*/flow.dat"))
-    if not files:
-        sys.exit(f"no postProcessing/cfd3D/*/flow.dat in {case}")
-    return np.vstack([np.loadtxt(f, ndmin=2) for f in files])
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from postProcessingTables import read_table  # noqa: E402
 
 
 def main():
     case = sys.argv[1] if len(sys.argv) > 1 else "."
     out = sys.argv[2] if len(sys.argv) > 2 else f"{case}/filtration.png"
-    table = read_table(case)
-    t = table[:, 0] * 1e3
-    v, V, zs = table[:, 1], table[:, 2], table[:, 3]
-    hc, tau_path, tau_hyd, v_ruth = table[:, 7], table[:, 9], table[:, 10], table[:, 11]
+    table = read_table(case, "cfd3D", "flow.dat")
+    t = table["time_s"] * 1e3
+    v, V = table["superficialVelocity_m_per_s"], table["filtrateVolume_m3"]
+    zs, hc = table["liquidSurface_m"], table["cakeHeight_m"]
+    tau_path, tau_hyd = table["pathTortuosity"], table["hydraulicTortuosity"]
+    v_ruth = table["ruthVelocity_m_per_s"]
     fig, axes = plt.subplots(1, 4, figsize=(16, 3.8))
     axes[0].plot(t, v, label="cfd3D, at the medium")
     axes[0].plot(t, v_ruth, "--", label="Ruth law of the analysed cake")
