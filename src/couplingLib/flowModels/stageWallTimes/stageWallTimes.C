@@ -24,13 +24,13 @@ Foam::scalar Foam::stageWallTimes::total() const
 
 void Foam::stageWallTimes::summarise(Ostream& os) const
 {
-    // milliseconds and tenths of a per cent
+    // milliseconds and hundredths of a per cent
     const auto rounded = [](scalar x, scalar unit) { return std::round(x/unit)*unit; };
     const scalar all = total();
     forAll(names_, stage)
     {
         os  << (stage ? ", " : "") << names_[stage] << ' ' << rounded(seconds_[stage], 1e-3)
-            << " s (" << rounded(100*seconds_[stage]/max(all, VSMALL), 0.1) << " %)";
+            << " s (" << rounded(100*seconds_[stage]/max(all, VSMALL), 0.01) << " %)";
     }
     os  << ", total " << rounded(all, 1e-3) << " s";
 }

@@ -1,0 +1,28 @@
+# The 1D-vs-3D comparison tooling on a short column (40 x 40 x 120 um, 1 ms):
+# four runs (ruth1D and cfd3D at B = 0 and 0.1 T) from the same initial
+# state, comparison.csv with the documented header, one row per run with
+# finite values and nan for ruth1D's hydraulic tortuosity, and the plots.
+mkdir -p tutorials/comparison
+cp -r "$MAGFILTFOAM_DIR/tutorials/tools" tutorials/
+copyTutorial comparison/flow1Dvs3D tutorials/comparison/flow1Dvs3D
+cd tutorials/comparison/flow1Dvs3D
+setEntry system/controlDict endTime 1e-3
+setEntry system/controlDict writeInterval 1e-3
+setEntry system/blockMeshDict vertices \
+    "((0 0 0) (40 0 0) (40 40 0) (0 40 0) (0 0 120) (40 0 120) (40 40 120) (0 40 120))"
+setEntry system/blockMeshDict blocks "(hex (0 1 2 3 4 5 6 7) (4 4 12) simpleGrading (1 1 1))"
+check "Allrun succeeds (see log.Allrun)" bash -c './Allrun > log.Allrun 2>&1'
+check "same initial state in every run" logHas log.runs 'every run starts from the particles of'
+check "comparison header" test "$(head -n1 comparison.csv | cut -d, -f1-9)" = \
+    "flowModel,B_T,cakeHeight_m,filtrateVelocity_m_per_s,porosity,tortuosityPath,tortuosityHydraulic,specificResistance_per_m2,wallTime_s"
+check "one row per model and field" test "$(tail -n +2 comparison.csv | cut -d, -f1,2 | tr '\n' ' ')" = \
+    "ruth1D,0 ruth1D,0.1 cfd3D,0 cfd3D,0.1 "
+# a cake at the medium after 1 ms: h_c > 0, eps in (0, 1), tau >= 1, r_c > 0,
+# v below the clean-medium 0.06 m/s, a wall time
+finite() { awk -F, 'NR > 1 && !($3 > 0 && $4 > 0 && $4 < 0.06 && $5 > 0 && $5 < 1 && $6 >= 1 && $8 > 0 && $9 > 0) { bad = 1 } END { exit bad }' comparison.csv; }
+check "finite cake, velocity and wall time in every row" finite
+check "ruth1D: no hydraulic tortuosity (nan)" awk -F, '$1 == "ruth1D" && $7 != "nan" { bad = 1 } END { exit bad }' comparison.csv
+check "cfd3D: hydraulic tortuosity >= 1" awk -F, '$1 == "cfd3D" && !($7 >= 1) { bad = 1 } END { exit bad }' comparison.csv
+for plot in history_B_0 history_B_0.1 wallTime; do
+    check "$plot.png written" test -s $plot.png
+done
