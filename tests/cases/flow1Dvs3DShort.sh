@@ -26,3 +26,17 @@ check "cfd3D: hydraulic tortuosity >= 1" awk -F, '$1 == "cfd3D" && !($7 >= 1) { 
 for plot in history_B_0 history_B_0.1 wallTime; do
     check "$plot.png written" test -s $plot.png
 done
+
+# The wall-time split: the stages of each model, cumulated (never
+# decreasing), the total their sum, and the summary at the end of the log
+checkTiming() { # <run> <model> <header>
+    local table=runs/$1/$2/postProcessing/$1/0/timing.dat
+    check "$1 $2: timing stages" test "$(sed -n 2p $table)" = "$3"
+    check "$1 $2: timing cumulated, total the sum of the stages" awk '!/^#/ {
+        s = 0; for (k = 2; k < NF; k++) { s += $k; if ($k < last[k]) bad = 1; last[k] = $k }
+        if (s - $NF > 1e-6 * $NF || $NF - s > 1e-6 * $NF) bad = 1; rows++ }
+        END { exit bad || rows != 10 }' $table
+    check "$1 $2: split in the log" logHas runs/$1/$2/log.magFiltFoam "^Wall time of the coupling steps \($1\): DEM "
+}
+checkTiming ruth1D B_0 "# time_s DEM_s flowModel_s total_s"
+checkTiming cfd3D B_0.1 "# time_s DEM_s mapping_s solve_s analysis_s total_s"

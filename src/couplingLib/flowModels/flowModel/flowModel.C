@@ -60,6 +60,7 @@ void Foam::flowModel::writeCostRow()
         const fileName dir(mesh_.time().path()/"postProcessing"/type()/startTimeName_);
         mkDir(dir);
         costTable_.reset(new OFstream(dir/"timing.dat"));
+        costTable_().precision(10);
         costTable_() << "# wall time cumulated since the start, s" << nl << "# time_s";
         for (label stage = 0; stage < cost_.size(); ++stage)
         {

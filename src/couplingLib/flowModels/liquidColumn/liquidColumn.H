@@ -8,11 +8,13 @@ Description
     The liquid column of a batch (Nutsche) filter, shared by the flow models
     ruth1D and cfd3D (doc/theory/filtration.md):
 
-    - the filtrate volume V(t) = A int v dt, A the filter area (the lateral
-      extent of the mesh), v the superficial filtrate velocity;
-    - the liquid surface z_s, from the top of the mesh, descending with the
-      filtrate, dz_s/dt = -v (or fixed: a full column fed with clear liquid);
-      it is the particles' top wall, moving through the DEM substeps.
+    - (F5) the filtrate volume V(t) = A int v dt, A the filter area (the
+      lateral extent of the mesh), v the superficial filtrate velocity;
+    - (F4) the liquid surface z_s, from the top of the mesh, descending with
+      the filtrate, dz_s/dt = -v (or fixed: a full column fed with clear
+      liquid); it is the particles' top wall, moving through the DEM
+      substeps;
+    - the end of a batch: no liquid left once z_s <= h_c + l_z.
 
     Restart: the surface and the filtrate volume are read from
     <startTime>/uniform/<model> when present, and written there with all
