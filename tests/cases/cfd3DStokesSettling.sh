@@ -181,12 +181,13 @@ for ratio in $RATIOS; do
         awk -v a="$(errorOf diffusion "$ratio")" -v b="$(errorOf none "$ratio")" 'BEGIN { exit !(a > 0 && a < b) }'
 done
 check "(b) no smoothing: the error falls as dx/d grows from 2" fallsFrom none 2
-check "(b) smoothing: the error falls as dx/d grows from 3 l_s" fallsFrom diffusion "$((3 * SMOOTHING_LENGTH))"
+check "(b) smoothing: the error falls as dx/d grows from 3 l_s" \
+    fallsFrom diffusion "$(awk -v l=$SMOOTHING_LENGTH 'BEGIN { print 3 * l }')"
 for smoothing in none diffusion; do
     check "(c) $smoothing, dx = 100 d: |e| <= $C_LATTICE/100" \
         awk -v e="$(errorOf $smoothing 100)" -v c=$C_LATTICE 'BEGIN { exit !(e * e <= (c / 100)^2) }'
 done
 check "(c) v extrapolated from dx = 12 d and 100 d to d/dx -> 0 is u_t to 1e-3" \
-    awk '$1 == "none" && $2 == 12 { a = $4 } $1 == "none" && $2 == 100 { b = $4; u = $5 }
-        END { v0 = (100 * b - 12 * a) / 88; printf "extrapolated v %.8g m/s, u_t %.8g m/s, error %.2e\n", v0, u, v0 / u - 1
+    awk -v r1=12 -v r2=100 '$1 == "none" && $2 == r1 { a = $4 } $1 == "none" && $2 == r2 { b = $4; u = $5 }
+        END { v0 = (r2 * b - r1 * a) / (r2 - r1); printf "extrapolated v %.8g m/s, u_t %.8g m/s, error %.2e\n", v0, u, v0 / u - 1
               exit !((v0 / u - 1)^2 < 1e-6) }' settling.dat
