@@ -9,7 +9,8 @@ Computes the constants of the estimate e = c d/dx, (D22)-(D23):
   unbounded liquid, by its Fourier sum on periodic lattices of N and 2N
   cells, extrapolated in 1/N;
 and plots the measured errors of tests/cases/cfd3DStokesSettling.sh (its
-table settling.dat, kept here as stokesSettling.dat) against dx/d.
+table settling.dat in the test's scratch folder, kept here as
+stokesSettling.dat) against dx/d.
 
 Usage: stokesSettling.py [settling.dat] [output.png]
 """
@@ -74,8 +75,8 @@ def lattice_constant(n=64):
 def read_table(path):
     rows = [line.split() for line in open(path) if not line.startswith("#")]
     table = {}
-    for smoothing, ratio, _, v, ut, error in rows:
-        table.setdefault(smoothing, []).append((float(ratio), float(error)))
+    for case, ratio, _, v, ut, error in rows:
+        table.setdefault(case, []).append((float(ratio), float(error)))
     return {key: np.array(sorted(value)) for key, value in table.items()}
 
 
@@ -107,6 +108,8 @@ def main():
     ax.loglog(*table["none"].T, "o", label="cfd3D, no smoothing")
     ax.loglog(*table["diffusion"].T, "s", mfc="none",
               label=f"cfd3D, smoothing diffusion, $\\ell_s$ = {SMOOTHING_LENGTH}")
+    if "corner" in table:
+        ax.loglog(*table["corner"].T, "^", label="cfd3D, no smoothing, bead on a cell corner")
     ax.loglog(ratio, c_fit / ratio + c3_fit / ratio ** 3, "-", color="C0", lw=0.8,
               label=f"fit: {c_fit:.3f} d/Δx + {c3_fit:.2f} (d/Δx)$^3$")
     ax.loglog(ratio, c_lattice / ratio, "-", lw=1,

@@ -25,7 +25,10 @@
 # (a) no smoothing, dx >= 2 d (the tutorial's dx = 2 d and coarser):
 #     (C_CUBE - 2.8373/(2N)) d/dx <= e <= C_LATTICE d/dx;
 #     smoothing diffusion (l_s = 1): 0 < e <= min(C_LATTICE d/dx, 1/(4 l_s))
-#     (D25) and below the error without smoothing;
+#     (D25) and below the error without smoothing; a bead on a corner
+#     shared by 8 cells (dx = 2 d): 0 < e <= e at the centre of a cell
+#     (the weights w spread the force and sample the velocity alike, and
+#     w^T G w <= max G_cc for a positive definite mobility G, sum w = 1);
 # (b) e falls strictly as dx/d grows: without smoothing for dx >= 2 d (the
 #     drag law (D3) is Stokes for dx >= 1.53 d), with smoothing for
 #     dx >= 3 l_s d (below, the kernel and not the cell sets the error);
@@ -39,18 +42,20 @@
 
 readonly BEAD_DIAMETER=5e-6 CELLS_ACROSS=8 NSTEPS=150 SMOOTHING_LENGTH=1
 readonly C_CUBE=0.94115 C_LATTICE=1.079 HASIMOTO=2.8373
-readonly RATIOS="1 1.5 2 3 4 6 12 100"
+readonly RATIOS="1 1.5 2 3 4 6 12 100" CORNER_RATIOS="2"
 
 # dictValue <case> <entry>: a value of constant/magDEMProperties
 dictValue() {
     foamDictionary -entry "$2" -value "$1/constant/magDEMProperties"
 }
 
-# settlingCase <dir> <dx/d> <smoothing>: the column of N x N x 2N cells of
-# dx = <dx/d> d, the bead at the centre of a cell in its middle, run for
-# NSTEPS steps of dx^2/nu, written every tenth
+# settlingCase <dir> <dx/d> <smoothing> [corner]: the column of N x N x 2N
+# cells of dx = <dx/d> d, the bead in its middle at the centre of a cell
+# (or at a corner shared by 8 cells), run for NSTEPS steps of dx^2/nu,
+# written every tenth
 settlingCase() {
-    local dir=$1 ratio=$2 smoothing=$3
+    local dir=$1 ratio=$2 smoothing=$3 offset=0.5
+    [ "${4:-}" = corner ] && offset=0
     rm -rf "$dir"
     cp -r base "$dir"
     (
@@ -81,8 +86,8 @@ EOD
         nu=$(awk -v eta="$(dictValue . material/viscosity)" -v rho="$(dictValue . material/liquidDensity)" \
             'BEGIN { printf "%.17g", eta / rho }')
         dt=$(awk -v dx="$dx" -v nu="$nu" 'BEGIN { printf "%.6g", dx * dx / nu }')
-        awk -v dx="$dx" -v d=$BEAD_DIAMETER -v n=$CELLS_ACROSS 'BEGIN { c = (n / 2 + 0.5) * dx
-            printf "%.17g %.17g %.17g %.17g\n", c, c, (n + 0.5) * dx, d }' > bead.dat
+        awk -v dx="$dx" -v d=$BEAD_DIAMETER -v n=$CELLS_ACROSS -v o=$offset 'BEGIN { c = (n / 2 + o) * dx
+            printf "%.17g %.17g %.17g %.17g\n", c, c, (n + o) * dx, d }' > bead.dat
         setEntry system/blockMeshDict vertices "$(awk -v dx="$dx" -v n=$CELLS_ACROSS 'BEGIN {
             w = n * dx * 1e6; h = 2 * w
             printf "((0 0 0) (%.17g 0 0) (%.17g %.17g 0) (0 %.17g 0)", w, w, w, w
@@ -128,28 +133,39 @@ settlingSpeeds() {
     awk '!/^#/ { printf "%.17g ", -$7 }' "$1/$previous/uniform/magDEM/particles.dat" "$1/$last/uniform/magDEM/particles.dat"
 }
 
-echo "# smoothing dx_over_d v_previous_m_per_s v_m_per_s u_t_m_per_s error" > settling.dat
+# settleAndCheck <label> <dx/d> <smoothing> [corner]: run the case
+# <label>_<dx/d>, check it and add "label dx/d v_previous v u_t e" to
+# settling.dat
+settleAndCheck() {
+    local label=$1 ratio=$2 smoothing=$3 dir="$1_$2" ut tolerance
+    settlingCase "$dir" "$ratio" "$smoothing" "${4:-}"
+    local table="$dir/postProcessing/cfd3D/0/flow.dat"
+    ut=$(stokesVelocity "$dir")
+    set -- $(settlingSpeeds "$dir")
+    echo "$label $ratio $1 $2 $ut" |
+        awk '{ printf "%s %s %.10g %.10g %.10g %.6e\n", $1, $2, $3, $4, $5, $4 / $5 - 1 }' >> settling.dat
+    check "$dir: terminal velocity reached" \
+        awk -v a="$1" -v b="$2" -v u="$ut" 'BEGIN { exit !((a - b)^2 < (1e-4 * u)^2) }'
+    check "$dir: the drag on the bead balances gravity-buoyancy (rel. 1e-3)" \
+        awk -v w="$(buoyantWeight "$dir")" '!/^#/ { f = $13 } END { exit !((f - w)^2 < (1e-3 * w)^2) }' "$table"
+    tolerance=1e-12; [ "$smoothing" = diffusion ] && tolerance=1e-9
+    check "$dir: particle drag = - liquid source (rel. $tolerance), continuity error below 1e-9" \
+        awk -v tol="$tolerance" '!/^#/ && !($15 <= tol && $16 <= 1e-9) { bad = 1 } END { exit bad }' "$table"
+    check "$dir: no through-flow (below 1e-4 u_t at the medium)" \
+        awk -v u="$ut" '!/^#/ { v = $2 } END { exit !(v * v < (1e-4 * u)^2) }' "$table"
+}
+
+echo "# case dx_over_d v_previous_m_per_s v_m_per_s u_t_m_per_s error" > settling.dat
 for smoothing in none diffusion; do
     for ratio in $RATIOS; do
-        dir="${smoothing}_$ratio"
-        settlingCase "$dir" "$ratio" "$smoothing"
-        table="$dir/postProcessing/cfd3D/0/flow.dat"
-        ut=$(stokesVelocity "$dir")
-        set -- $(settlingSpeeds "$dir")
-        echo "$smoothing $ratio $1 $2 $ut" | awk '{ printf "%s %s %.10g %.10g %.10g %.6e\n", $1, $2, $3, $4, $5, $4 / $5 - 1 }' >> settling.dat
-        check "$dir: terminal velocity reached" \
-            awk -v a="$1" -v b="$2" -v u="$ut" 'BEGIN { exit !((a - b)^2 < (1e-4 * u)^2) }'
-        check "$dir: the drag on the bead balances gravity-buoyancy (rel. 1e-3)" \
-            awk -v w="$(buoyantWeight "$dir")" '!/^#/ { f = $13 } END { exit !((f - w)^2 < (1e-3 * w)^2) }' "$table"
-        tolerance=1e-12; [ "$smoothing" = diffusion ] && tolerance=1e-9
-        check "$dir: particle drag = - liquid source (rel. $tolerance), continuity error below 1e-9" \
-            awk -v tol="$tolerance" '!/^#/ && !($15 <= tol && $16 <= 1e-9) { bad = 1 } END { exit bad }' "$table"
-        check "$dir: no through-flow (below 1e-4 u_t at the medium)" \
-            awk -v u="$ut" '!/^#/ { v = $2 } END { exit !(v * v < (1e-4 * u)^2) }' "$table"
+        settleAndCheck "$smoothing" "$ratio" "$smoothing"
     done
 done
+for ratio in $CORNER_RATIOS; do
+    settleAndCheck corner "$ratio" none corner
+done
 
-# errorOf <smoothing> <dx/d>: e of that case
+# errorOf <case label> <dx/d>: e of that case
 errorOf() {
     awk -v s="$1" -v r="$2" '$1 == s && $2 == r { print $6 }' settling.dat
 }
@@ -179,6 +195,10 @@ for ratio in $RATIOS; do
         withinBounds diffusion "$ratio" 0 "$C_LATTICE" "$CAP"
     check "(a) smoothing lowers the error at dx = $ratio d" \
         awk -v a="$(errorOf diffusion "$ratio")" -v b="$(errorOf none "$ratio")" 'BEGIN { exit !(a > 0 && a < b) }'
+done
+for ratio in $CORNER_RATIOS; do
+    check "(a) a bead on a cell corner, dx = $ratio d: 0 < e <= e at the centre of a cell" \
+        awk -v a="$(errorOf corner "$ratio")" -v b="$(errorOf none "$ratio")" 'BEGIN { exit !(a > 0 && a <= b) }'
 done
 check "(b) no smoothing: the error falls as dx/d grows from 2" fallsFrom none 2
 check "(b) smoothing: the error falls as dx/d grows from 3 l_s" \
