@@ -88,6 +88,7 @@ EOD
         dt=$(awk -v dx="$dx" -v nu="$nu" 'BEGIN { printf "%.6g", dx * dx / nu }')
         awk -v dx="$dx" -v d=$BEAD_DIAMETER -v n=$CELLS_ACROSS -v o=$offset 'BEGIN { c = (n / 2 + o) * dx
             printf "%.17g %.17g %.17g %.17g\n", c, c, (n + o) * dx, d }' > bead.dat
+        # the vertices in um: the tutorial's blockMeshDict has scale 1e-6
         setEntry system/blockMeshDict vertices "$(awk -v dx="$dx" -v n=$CELLS_ACROSS 'BEGIN {
             w = n * dx * 1e6; h = 2 * w
             printf "((0 0 0) (%.17g 0 0) (%.17g %.17g 0) (0 %.17g 0)", w, w, w, w
