@@ -30,4 +30,7 @@ check "reconstructed porosity equals the serial run's" test \
     "$(sed -n '/^internalField/,/^)/p' ../case/0.0005/porosity)"
 check "one VTK series, in the case folder" \
     test -f VTK/particles.vtp.series -a ! -e processor0/VTK -a ! -e processor1/VTK
-check "cake tables only in the case folder" test ! -e processor0/postProcessing/cake
+check "filtration and timing tables only in the case folder" \
+    test -s postProcessing/ruth1D/0/filtration.dat -a ! -e processor0/postProcessing
+check "filtration table equals the serial run's" \
+    cmp postProcessing/ruth1D/0/filtration.dat ../case/postProcessing/ruth1D/0/filtration.dat

@@ -221,11 +221,8 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     eps_.oldTime();
     phi_.oldTime();
 
-    const fileName dir(mesh.time().path()/"postProcessing"/"cfd3D"/mesh.time().timeName());
-    mkDir(dir);
-    table_.reset(new OFstream(dir/"flow.dat"));
-    table_().precision(10);
-    table_()
+    table_.open(mesh.time(), fileName("cfd3D")/mesh.time().timeName(), "flow.dat");
+    table_
         << "# time_s superficialVelocity_m_per_s filtrateVolume_m3 liquidSurface_m"
         << " pressureDifference_Pa columnPressureDrop_Pa mediumPressureDrop_Pa"
         << " cakeHeight_m cakePorosity pathTortuosity hydraulicTortuosity"
@@ -295,11 +292,12 @@ void Foam::flowModels::cfd3D::setPressureBoundaries()
     }
     const scalar pOut = gAverage(medium.p0());
     const scalar pTop = pOut + pressureDifference_/density_;
-    if (pb[topPatch_].size() && differs(gAverage(pb[topPatch_]), pTop))
+    const scalar pTopGiven = gAverage(pb[topPatch_]);  // collective: on every processor
+    if (differs(pTopGiven, pTop))
     {
         WarningInFunction
             << "Field p, patch " << mesh_.boundary()[topPatch_].name() << ": value "
-            << gAverage(pb[topPatch_]) << " replaced by p0 + pressureDifference/liquidDensity = "
+            << pTopGiven << " replaced by p0 + pressureDifference/liquidDensity = "
             << pTop << " m^2/s^2" << endl;
     }
     pb[topPatch_] == pTop;
@@ -434,9 +432,12 @@ void Foam::flowModels::cfd3D::diagnose(const magDEMCloud& cloud)
     scalar speed = 0, axial = 0;
     for (label v = 0; v < min(cakeLayers, grid.layers())*grid.layerSize(); ++v)
     {
+        if (cellOf[v] < 0) continue;  // another processor's cell
         speed += mag(U_[cellOf[v]]);
         axial += mag(U_[cellOf[v]].z());
     }
+    reduce(speed, sumOp<scalar>());
+    reduce(axial, sumOp<scalar>());
     hydraulicTortuosity_ = axial > 0 ? speed/axial : 1;
 }
 
@@ -456,7 +457,7 @@ void Foam::flowModels::cfd3D::writeRow()
     const scalar imbalance =
         mag(dragOnParticles_ + sourceOnLiquid_)/max(mag(dragOnParticles_), VSMALL);
 
-    table_()
+    table_
         << mesh_.time().value() << ' ' << velocity_ << ' ' << column_.filtrateVolume() << ' '
         << column_.surfaceHeight() << ' ' << density_*(pTop - pOut) << ' '
         << density_*(pTop - pMedium) << ' ' << density_*(pMedium - pOut) << ' '
@@ -475,5 +476,5 @@ void Foam::flowModels::cfd3D::writeRow()
 void Foam::flowModels::cfd3D::write() const
 {
     column_.write(velocity_);
-    table_().flush();
+    table_.flush();
 }

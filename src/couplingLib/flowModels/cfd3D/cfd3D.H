@@ -78,7 +78,7 @@ SourceFiles
 #include "flowModel.H"
 #include "volFields.H"
 #include "surfaceFields.H"
-#include "OFstream.H"
+#include "caseTable.H"
 #include "cakeState.H"
 #include "particleCellWeights.H"
 #include "liquidColumn.H"
@@ -149,7 +149,7 @@ class cfd3D
         scalar relativeContinuityError_;
         scalar hydraulicTortuosity_;
 
-        mutable autoPtr<OFstream> table_;
+        mutable caseTable table_;
 
     // Stages of the wall-time split (timing.dat)
 

@@ -49,7 +49,10 @@ void Foam::flowModels::cfd3D::particlesToCells(const magDEMCloud& cloud)
     scalarField& eps = eps_.primitiveFieldRef();
     forAll(cellOf, v)
     {
-        eps[cellOf[v]] = max(1 - solid[v]/cellVolume, minFluidFraction_);
+        if (cellOf[v] >= 0)
+        {
+            eps[cellOf[v]] = max(1 - solid[v]/cellVolume, minFluidFraction_);
+        }
     }
     eps_.correctBoundaryConditions();
     if (smoothing_)

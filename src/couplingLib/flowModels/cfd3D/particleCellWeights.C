@@ -47,6 +47,14 @@ void cellsAlong
 } // End anonymous namespace
 
 
+void Foam::cfd3DCoupling::particleCellWeights::addEntry(label cell, scalar volume)
+{
+    if (cell < 0) return;  // another processor's cell
+    cell_.push_back(cell);
+    weight_.push_back(volume);
+}
+
+
 void Foam::cfd3DCoupling::particleCellWeights::build
 (
     const magDEM::Particles& particles,
@@ -92,9 +100,8 @@ void Foam::cfd3DCoupling::particleCellWeights::build
                     (
                         along[0].index[cx], along[1].index[cy], along[2].index[cz]
                     );
-                    cell_.push_back(meshCellOfVoxel[voxel]);
-                    weight_.push_back(v);
                     total += v;
+                    addEntry(meshCellOfVoxel[voxel], v);
                 }
             }
         }
@@ -108,8 +115,7 @@ void Foam::cfd3DCoupling::particleCellWeights::build
                 const long k = long(std::floor((x[a] - grid.lo[a])/grid.edge[a]));
                 c[a] = magDEM::Index(std::min<long>(std::max<long>(k, 0), grid.count[a] - 1));
             }
-            cell_.push_back(meshCellOfVoxel[grid.index(c[0], c[1], c[2])]);
-            weight_.push_back(1);
+            addEntry(meshCellOfVoxel[grid.index(c[0], c[1], c[2])], 1);
             total = 1;
         }
         for (label k = begin; k < label(cell_.size()); ++k)

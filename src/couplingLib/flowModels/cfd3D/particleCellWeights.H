@@ -21,6 +21,10 @@ Description
     give each particle the volume mean of a cell field (gather); scatter and
     gather are transposes of each other, so that the momentum the liquid
     loses is the momentum the particles gain to round-off.
+    In a parallel run a processor keeps the entries of its own cells (the
+    voxels of other processors' cells map to -1), normalised by the whole
+    sphere; gather sums the processors' parts, so that every processor
+    gets every particle's mean.
 
 SourceFiles
     particleCellWeights.C
@@ -33,6 +37,7 @@ SourceFiles
 #include "labelList.H"
 #include "scalarField.H"
 #include "vectorField.H"
+#include "Pstream.H"
 
 #include "magDEM/analysis/VoxelGrid.hpp"
 #include "magDEM/core/Particles.hpp"
@@ -51,6 +56,9 @@ class particleCellWeights
     std::vector<label> cell_;
     std::vector<scalar> weight_;
 
+    //- An entry in a cell of this processor (cell >= 0)
+    void addEntry(label cell, scalar volume);
+
 public:
 
     //- The weights of the particles on the grid of the mesh
@@ -63,7 +71,7 @@ public:
 
     label nParticles() const { return label(offset_.size()) - 1; }
 
-    //- sum_c w_ic f_c for every particle
+    //- sum_c w_ic f_c for every particle, over the cells of all processors
     template<class Type>
     List<Type> gather(const UList<Type>& cellValues) const
     {
@@ -74,6 +82,11 @@ public:
             {
                 result[i] += weight_[k]*cellValues[cell_[k]];
             }
+        }
+        if (Pstream::parRun())
+        {
+            Pstream::listCombineGather(result, plusEqOp<Type>());
+            Pstream::listCombineScatter(result);
         }
         return result;
     }

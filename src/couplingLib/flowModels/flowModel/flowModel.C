@@ -54,26 +54,23 @@ void Foam::flowModel::advance(magDEMCloud& cloud, scalar deltaT)
 
 void Foam::flowModel::writeCostRow()
 {
-    if (!costTable_.valid())
+    if (!costTable_.isOpen())
     {
         // opened at the first step: the stages of the model are known then
-        const fileName dir(mesh_.time().path()/"postProcessing"/type()/startTimeName_);
-        mkDir(dir);
-        costTable_.reset(new OFstream(dir/"timing.dat"));
-        costTable_().precision(10);
-        costTable_() << "# wall time cumulated since the start, s" << nl << "# time_s";
+        costTable_.open(mesh_.time(), fileName(type())/startTimeName_, "timing.dat");
+        costTable_ << "# wall time cumulated since the start, s" << nl << "# time_s";
         for (label stage = 0; stage < cost_.size(); ++stage)
         {
-            costTable_() << ' ' << cost_.name(stage) << "_s";
+            costTable_ << ' ' << cost_.name(stage) << "_s";
         }
-        costTable_() << " total_s" << nl;
+        costTable_ << " total_s" << nl;
     }
-    costTable_() << mesh_.time().value();
+    costTable_ << mesh_.time().value();
     for (label stage = 0; stage < cost_.size(); ++stage)
     {
-        costTable_() << ' ' << cost_.seconds(stage);
+        costTable_ << ' ' << cost_.seconds(stage);
     }
-    costTable_() << ' ' << cost_.total() << endl;
+    costTable_ << ' ' << cost_.total() << endl;
 }
 
 

@@ -36,7 +36,7 @@ SourceFiles
 #include "dictionary.H"
 #include "runTimeSelectionTables.H"
 #include "autoPtr.H"
-#include "OFstream.H"
+#include "caseTable.H"
 #include "stageWallTimes.H"
 
 namespace Foam
@@ -48,7 +48,7 @@ class flowModel
 {
     label demStage_;
     const word startTimeName_;
-    autoPtr<OFstream> costTable_;
+    caseTable costTable_;
 
     //- One row of timing.dat: the cumulated wall time of every stage
     void writeCostRow();

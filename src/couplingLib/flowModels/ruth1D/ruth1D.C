@@ -37,11 +37,8 @@ Foam::flowModels::ruth1D::ruth1D(const fvMesh& mesh, const dictionary& dict)
     );
     velocity_ = characteristicSpeed();
 
-    const fileName dir(mesh.time().path()/"postProcessing"/"ruth1D"/mesh.time().timeName());
-    mkDir(dir);
-    table_.reset(new OFstream(dir/"filtration.dat"));
-    table_().precision(10);
-    table_()
+    table_.open(mesh.time(), fileName("ruth1D")/mesh.time().timeName(), "filtration.dat");
+    table_
         << "# time_s filtrateVelocity_m_per_s filtrateVolume_m3 liquidSurface_m"
         << " cakeHeight_m porosity tortuosity specificResistance_per_m2" << nl;
 
@@ -87,7 +84,7 @@ void Foam::flowModels::ruth1D::evolve(magDEMCloud& cloud, scalar deltaT)
 
 void Foam::flowModels::ruth1D::writeRow()
 {
-    table_()
+    table_
         << mesh_.time().value() << ' ' << velocity_ << ' ' << column_.filtrateVolume() << ' '
         << column_.surfaceHeight() << ' ' << cake_.height << ' ' << cake_.porosity << ' '
         << cake_.tortuosity << ' ' << cake_.specificResistance << nl;
@@ -97,5 +94,5 @@ void Foam::flowModels::ruth1D::writeRow()
 void Foam::flowModels::ruth1D::write() const
 {
     column_.write(velocity_);
-    table_().flush();
+    table_.flush();
 }

@@ -40,7 +40,7 @@ SourceFiles
 #define flowModels_ruth1D_H
 
 #include "flowModel.H"
-#include "OFstream.H"
+#include "caseTable.H"
 #include "cakeState.H"
 #include "liquidColumn.H"
 
@@ -65,7 +65,7 @@ class ruth1D
     bool finished_;
     cakeState cake_;
 
-    mutable autoPtr<OFstream> table_;
+    mutable caseTable table_;
 
     // Stages of the wall-time split
     label flowStage_;

@@ -89,19 +89,16 @@ bool Foam::functionObjects::cakeAnalysis::read(const dictionary& dict)
 
 void Foam::functionObjects::cakeAnalysis::openTables()
 {
-    if (!Pstream::master()) return;
-    const fileName dir(time_.globalPath()/"postProcessing"/name()/time_.timeName());
-    mkDir(dir);
-    cakeTable_.reset(new OFstream(dir/"cake.dat"));
-    cakeTable_()
+    const fileName folder(fileName(name())/time_.timeName());
+    cakeTable_.open(time_, folder, "cake.dat");
+    cakeTable_
         << "# time_s cakeHeight_m porosity tortuosity specificResistance_per_m2"
         << " resistance_per_m liquidSpeed_m_per_s E_S agglomerates"
         << " meanAgglomerateSize particleMeanAgglomerateSize largestAgglomerate" << nl;
-    profileTable_.reset(new OFstream(dir/"porosityProfile.dat"));
-    profileTable_() << "# time_s z_m porosity" << nl;
-    sizeTable_.reset(new OFstream(dir/"agglomerateSizes.dat"));
-    sizeTable_() << "# time_s particlesPerAgglomerate agglomerates" << nl;
-    for (OFstream* os : {&cakeTable_(), &profileTable_(), &sizeTable_()}) os->precision(10);
+    profileTable_.open(time_, folder, "porosityProfile.dat");
+    profileTable_ << "# time_s z_m porosity" << nl;
+    sizeTable_.open(time_, folder, "agglomerateSizes.dat");
+    sizeTable_ << "# time_s particlesPerAgglomerate agglomerates" << nl;
 }
 
 
@@ -116,26 +113,26 @@ void Foam::functionObjects::cakeAnalysis::appendRows
 {
     const scalar t = time_.value();
     const magDEM::VoxelGrid& grid = voxels_->grid();
-    cakeTable_()
+    cakeTable_
         << t << ' ' << state.height << ' ' << state.porosity << ' ' << state.tortuosity << ' '
         << state.specificResistance << ' ' << state.resistance << ' ' << liquidSpeed << ' '
         << structuring << ' ' << groups.count << ' ' << groups.numberMeanSize << ' '
         << groups.particleMeanSize << ' ' << groups.largest << endl;
     forAll(cake.geometry.layerPorosity, k)
     {
-        profileTable_()
+        profileTable_
             << t << ' ' << grid.lo.z() + (k + 0.5)*grid.edge.z() << ' '
             << cake.geometry.layerPorosity[k] << nl;
     }
-    profileTable_().flush();
+    profileTable_.flush();
     forAll(groups.histogram, size)
     {
         if (groups.histogram[size] > 0)
         {
-            sizeTable_() << t << ' ' << size << ' ' << groups.histogram[size] << nl;
+            sizeTable_ << t << ' ' << size << ' ' << groups.histogram[size] << nl;
         }
     }
-    sizeTable_().flush();
+    sizeTable_.flush();
 }
 
 
@@ -191,7 +188,7 @@ bool Foam::functionObjects::cakeAnalysis::execute()
         )
       : std::numeric_limits<scalar>::infinity();
 
-    if (Pstream::master()) appendRows(state, cake, groups, liquidSpeed, structuring);
+    appendRows(state, cake, groups, liquidSpeed, structuring);
 
     Info<< type() << ' ' << name() << ": h_c = " << state.height << " m, eps = "
         << state.porosity << ", tau = " << state.tortuosity << ", r_c = "

@@ -44,7 +44,7 @@ SourceFiles
 
 #include "fvMeshFunctionObject.H"
 #include "volFields.H"
-#include "OFstream.H"
+#include "caseTable.H"
 
 #include "magDEM/analysis/Agglomerates.hpp"
 #include "magDEM/analysis/CakeAnalysis.hpp"
@@ -70,11 +70,10 @@ class cakeAnalysis
     magDEM::SceneSettings scene_;
     std::unique_ptr<meshVoxels> voxels_;
     volScalarField porosity_;
-    autoPtr<OFstream> cakeTable_;
-    autoPtr<OFstream> profileTable_;
-    autoPtr<OFstream> sizeTable_;
+    caseTable cakeTable_;
+    caseTable profileTable_;
+    caseTable sizeTable_;
 
-    //- The tables, on the master processor only
     void openTables();
 
     //- One time's rows of the three tables
