@@ -10,6 +10,8 @@ void Particles::reserve(Index n)
     position.reserve(n);
     velocity.reserve(n);
     force.reserve(n);
+    angularVelocity.reserve(n);
+    torque.reserve(n);
     diameter.reserve(n);
     mass.reserve(n);
     frozen.reserve(n);
@@ -22,6 +24,8 @@ Index Particles::add(const Vec3& x, double d, double rho, const Vec3& v)
     position.push_back(x);
     velocity.push_back(v);
     force.push_back(Vec3::Zero());
+    angularVelocity.push_back(Vec3::Zero());
+    torque.push_back(Vec3::Zero());
     diameter.push_back(d);
     mass.push_back(rho * sphereVolume(d));
     frozen.push_back(0);
@@ -40,6 +44,8 @@ void Particles::permute(const std::vector<Index>& order)
     permuteValues(position, order);
     permuteValues(velocity, order);
     permuteValues(force, order);
+    permuteValues(angularVelocity, order);
+    permuteValues(torque, order);
     permuteValues(diameter, order);
     permuteValues(mass, order);
     permuteValues(frozen, order);

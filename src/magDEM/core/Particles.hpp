@@ -16,6 +16,8 @@ struct Particles {
     std::vector<Vec3> position;   // m
     std::vector<Vec3> velocity;   // m/s
     std::vector<Vec3> force;      // N, total force of the current evaluation
+    std::vector<Vec3> angularVelocity; // rad/s (integrated only with SceneSettings::rotation)
+    std::vector<Vec3> torque;          // N m, about the centre, of the current evaluation
     std::vector<double> diameter; // m
     std::vector<double> mass;     // kg
     std::vector<unsigned char> frozen; // 1: held fixed (velocity zero, not integrated)
@@ -33,6 +35,9 @@ struct Particles {
 };
 
 double sphereVolume(double d);
+
+// Moment of inertia of a solid sphere, I = m d^2/10, kg m^2 (doc/models/rotation.md, R4).
+inline double sphereMomentOfInertia(double mass, double d) { return 0.1 * mass * d * d; }
 
 // Reorder values so that new index k holds old index order[k].
 template <class T>

@@ -44,6 +44,8 @@
 //     Contact law;                                        // reference scene
 //     const auto c = law.coefficients(ai, aj, mEff);      // once per pair
 //     f = law.force(c, n, overlap, vi - vj, history, dt); // every step
+//     parts = law.forceParts(c, n, overlap, vc, history, dt); // normal and tangential
+//                      (rotation: vc the velocity at the contact point, rotation.md R2)
 //
 // Documentation: doc/models/contact.md
 // SourceFiles: Contact.cpp (constructor: validation, derived constants)
@@ -130,6 +132,20 @@ struct Contact {
                         tangentialDisplacement, dt, true);
     }
 
+    // The same force split into its normal part F_n n and tangential part
+    // F_t (which alone exerts a torque, doc/models/rotation.md R3).
+    struct Parts {
+        Vec3 normal;
+        Vec3 tangential;
+    };
+    [[gnu::always_inline]] Parts forceParts(const PairCoefficients& c, const Vec3& n,
+                                            double overlap, const Vec3& vRel,
+                                            Vec3& tangentialDisplacement, double dt,
+                                            bool coulomb = true) const
+    {
+        return evaluateParts(c, n, overlap, vRel, tangentialDisplacement, dt, coulomb);
+    }
+
     // Force on a particle of radius a and the given mass touching a wall.
     // nWall: unit normal into the domain; vRel: particle velocity minus the
     // wall's; noSlip: no Coulomb sliding (the filter medium).
@@ -186,14 +202,30 @@ private:
     [[gnu::always_inline]] Vec3 evaluate(const PairCoefficients& c, const Vec3& n, double overlap,
                                          const Vec3& vRel, Vec3& xi, double dt, bool coulomb) const
     {
+        if (frictionless_) return normalForce(c, n, overlap, vRel.dot(n), xi);
+        const Parts f = evaluateParts(c, n, overlap, vRel, xi, dt, coulomb);
+        return f.normal + f.tangential;
+    }
+
+    // Frictionless: the normal force only, the history kept at zero.
+    [[gnu::always_inline]] Vec3 normalForce(const PairCoefficients& c, const Vec3& n,
+                                            double overlap, double vn, Vec3& xi) const
+    {
+        const double sqrtL = std::sqrt(overlap);
+        const double fn = std::max(0.0, c.kn * overlap * sqrtL - c.etaN * std::sqrt(sqrtL) * vn);
+        xi.setZero();
+        return fn * n;
+    }
+
+    [[gnu::always_inline]] Parts evaluateParts(const PairCoefficients& c, const Vec3& n,
+                                               double overlap, const Vec3& vRel, Vec3& xi,
+                                               double dt, bool coulomb) const
+    {
+        const double vn = vRel.dot(n);
+        if (frictionless_) return {normalForce(c, n, overlap, vn, xi), Vec3::Zero()};
         const double sqrtL = std::sqrt(overlap);
         const double quartL = std::sqrt(sqrtL);
-        const double vn = vRel.dot(n);
         const double fn = std::max(0.0, c.kn * overlap * sqrtL - c.etaN * quartL * vn);
-        if (frictionless_) {
-            xi.setZero();
-            return fn * n;
-        }
 
         const double xi2 = xi.squaredNorm();
         xi -= xi.dot(n) * n;
@@ -214,7 +246,7 @@ private:
                 xi = ft / (-c.ktDynamic * sK);
             }
         }
-        return fn * n + ft;
+        return {fn * n, ft};
     }
 
     Params p_;

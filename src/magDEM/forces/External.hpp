@@ -58,6 +58,13 @@ struct StokesDrag {
     // 3 pi eta d, kg/s (the drag is linear in v: integrators may treat it implicitly).
     double coefficient(double diameter) const { return 3.0 * constants::pi * p_.viscosity * diameter; }
 
+    // pi eta d^3, N m s: the torque -pi eta d^3 omega on a sphere spinning at
+    // omega in a quiescent liquid (doc/models/rotation.md, R5).
+    double rotationalCoefficient(double diameter) const
+    {
+        return constants::pi * p_.viscosity * diameter * diameter * diameter;
+    }
+
     // Drag on a particle moving at v in liquid of local velocity uFluid, N.
     Vec3 force(double diameter, const Vec3& uFluid, const Vec3& v) const
     {

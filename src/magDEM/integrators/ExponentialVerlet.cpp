@@ -1,6 +1,7 @@
 #include "magDEM/integrators/ExponentialVerlet.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace magDEM {
 
@@ -10,8 +11,33 @@ double phi1(double z)
     return -std::expm1(-z) / z;
 }
 
-void ExponentialVerlet::halfKick(Particles& p, const LinearDrag& drag, double s)
+namespace {
+// The factors exp(-z) and s phi1(z) of a half kick of length s, z = gamma s.
+// Scenes of one diameter have one gamma: the factors of the previous
+// particle are reused while z repeats (the same values, bit for bit).
+class RelaxationFactors {
+public:
+    explicit RelaxationFactors(double s) : s_(s) {}
+    void update(double z)
+    {
+        if (z == z_) return;
+        z_ = z;
+        decay_ = std::exp(-z);
+        sourceWeight_ = s_ * phi1(z);
+    }
+    double decay() const { return decay_; }
+    double sourceWeight() const { return sourceWeight_; }
+
+private:
+    double s_;
+    double z_ = std::numeric_limits<double>::quiet_NaN(); // never equal: first update computes
+    double decay_ = 0.0, sourceWeight_ = 0.0;
+};
+} // namespace
+
+void ExponentialVerlet::halfKick(Particles& p, const LinearDrag& drag, double s) const
 {
+    if (rotation_) halfKickRotation(p, drag, s);
     const Index n = p.size();
     if (!drag.active()) {
         for (Index i = 0; i < n; ++i) {
@@ -20,12 +46,33 @@ void ExponentialVerlet::halfKick(Particles& p, const LinearDrag& drag, double s)
         }
         return;
     }
+    RelaxationFactors factors(s);
     for (Index i = 0; i < n; ++i) {
         if (p.frozen[i]) continue;
         const double gamma = drag.coefficient[i] / p.mass[i];
-        const double z = gamma * s;
+        factors.update(gamma * s);
         const Vec3 source = gamma * drag.liquidVelocity[i] + p.force[i] / p.mass[i];
-        p.velocity[i] = std::exp(-z) * p.velocity[i] + (s * phi1(z)) * source;
+        p.velocity[i] = factors.decay() * p.velocity[i] + factors.sourceWeight() * source;
+    }
+}
+
+void ExponentialVerlet::halfKickRotation(Particles& p, const LinearDrag& drag, double s)
+{
+    const Index n = p.size();
+    if (!drag.rotationalActive()) {
+        for (Index i = 0; i < n; ++i) {
+            if (p.frozen[i]) continue;
+            p.angularVelocity[i] += (s / sphereMomentOfInertia(p.mass[i], p.diameter[i])) * p.torque[i];
+        }
+        return;
+    }
+    RelaxationFactors factors(s);
+    for (Index i = 0; i < n; ++i) {
+        if (p.frozen[i]) continue;
+        const double inertia = sphereMomentOfInertia(p.mass[i], p.diameter[i]);
+        factors.update(drag.rotationalCoefficient[i] / inertia * s); // (R6)
+        p.angularVelocity[i] = factors.decay() * p.angularVelocity[i]
+                               + (factors.sourceWeight() / inertia) * p.torque[i];
     }
 }
 

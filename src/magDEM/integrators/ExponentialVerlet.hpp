@@ -9,6 +9,10 @@
 // Without drag it is velocity Verlet (second order, symplectic); for
 // gamma h >> 1 it relaxes to the terminal velocity u + a/gamma without the
 // explicit stability limit h < 2/gamma (doc/theory/integrators.md, eq. I3).
+// With rotation the angular velocities take the same half kicks,
+//   omega <- omega exp(-gamma_r s) + s phi1(gamma_r s) T/I,
+// gamma_r = beta_rot/I = 60 eta/(rho_s d^2) (doc/models/rotation.md, R6):
+// exact for the rotational Stokes drag, omega += s T/I without it.
 #pragma once
 
 #include "magDEM/integrators/Integrator.hpp"
@@ -22,9 +26,11 @@ public:
     void endStep(Particles& p, const LinearDrag& drag, double dt) override;
     void permute(const std::vector<Index>&) override {}
     void reset() override {}
+    bool integratesRotation() const override { return true; }
 
 private:
-    static void halfKick(Particles& p, const LinearDrag& drag, double halfStep);
+    void halfKick(Particles& p, const LinearDrag& drag, double halfStep) const;
+    static void halfKickRotation(Particles& p, const LinearDrag& drag, double halfStep);
 };
 
 // phi1(z) = (1 - exp(-z))/z, accurate also for z -> 0.

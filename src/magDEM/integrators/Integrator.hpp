@@ -18,10 +18,15 @@ namespace magDEM {
 
 // Linear drag felt by each particle: coefficient beta_i [kg/s] and the
 // liquid velocity u_i [m/s] it relaxes to. Empty vectors mean no drag.
+// With rotation, the rotational drag torque -beta_rot,i omega_i against a
+// quiescent liquid, beta_rot = pi eta d^3 [N m s] (doc/models/rotation.md,
+// R5); empty: none.
 struct LinearDrag {
     std::vector<double> coefficient;
     std::vector<Vec3> liquidVelocity;
+    std::vector<double> rotationalCoefficient;
     bool active() const { return !coefficient.empty(); }
+    bool rotationalActive() const { return !rotationalCoefficient.empty(); }
 };
 
 class Integrator {
@@ -34,6 +39,14 @@ public:
     virtual void permute(const std::vector<Index>& order) = 0;
     // Forget the history (the trajectory restarts, e.g. after a restart).
     virtual void reset() = 0;
+    // Whether the integrator can advance Particles::angularVelocity.
+    virtual bool integratesRotation() const { return false; }
+    // Rotation on: angular velocities follow Particles::torque (and the
+    // rotational drag) with I = m d^2/10. Off (default): they are not touched.
+    void setRotation(bool on) { rotation_ = on; }
+
+protected:
+    bool rotation_ = false;
 };
 
 // Valid names: "ABM3", "exponentialVerlet". Throws std::invalid_argument

@@ -8,19 +8,29 @@
 
 namespace magDEM {
 
+namespace {
+// Nothing but white space is left in the row.
+bool endOfRow(std::istringstream& fields)
+{
+    fields >> std::ws;
+    return fields.eof();
+}
+} // namespace
+
 void writeParticleState(const std::string& path, const Particles& p)
 {
     const std::string temporary = path + ".tmp";
     {
         std::FILE* f = std::fopen(temporary.c_str(), "w");
         if (!f) throw std::runtime_error("cannot write particle state '" + temporary + "'");
-        std::fprintf(f, "# magDEM particle state: id x y z vx vy vz d (SI units)\n");
+        std::fprintf(f, "# magDEM particle state: id x y z vx vy vz d wx wy wz (SI units)\n");
         for (Index i = 0; i < p.size(); ++i) {
             const Vec3& x = p.position[i];
             const Vec3& v = p.velocity[i];
-            std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+            const Vec3& w = p.angularVelocity[i];
+            std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
                          static_cast<long long>(p.id[i]), x.x(), x.y(), x.z(), v.x(), v.y(), v.z(),
-                         p.diameter[i]);
+                         p.diameter[i], w.x(), w.y(), w.z());
         }
         if (std::fclose(f) != 0) throw std::runtime_error("error writing particle state '" + temporary + "'");
     }
@@ -41,11 +51,15 @@ Particles readParticleState(const std::string& path, double solidDensity)
         std::istringstream fields(line);
         long long id;
         double x, y, z, vx, vy, vz, d;
-        if (!(fields >> id >> x >> y >> z >> vx >> vy >> vz >> d) || d <= 0.0)
+        Vec3 w = Vec3::Zero();
+        const bool valid = (fields >> id >> x >> y >> z >> vx >> vy >> vz >> d) && d > 0.0
+                           && (endOfRow(fields) || (fields >> w.x() >> w.y() >> w.z() && endOfRow(fields)));
+        if (!valid)
             throw std::runtime_error(path + ":" + std::to_string(lineNumber)
-                                     + ": expected 'id x y z vx vy vz d' with d > 0");
+                                     + ": expected 'id x y z vx vy vz d [wx wy wz]' with d > 0");
         const Index i = p.add(Vec3(x, y, z), d, solidDensity, Vec3(vx, vy, vz));
         p.id[i] = id;
+        p.angularVelocity[i] = w;
     }
     if (p.size() == 0) throw std::runtime_error("particle state '" + path + "' holds no particle");
     p.nextId = *std::max_element(p.id.begin(), p.id.end()) + 1;

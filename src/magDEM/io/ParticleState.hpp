@@ -1,11 +1,13 @@
 // magDEM: the particle state as a plain text table, for restarts and for
 // post-processing of written time directories:
 //
-//   # magDEM particle state: id x y z vx vy vz d (SI units)
-//   0 1.25e-05 ... 5e-06
+//   # magDEM particle state: id x y z vx vy vz d wx wy wz (SI units)
+//   0 1.25e-05 ... 5e-06 0 0 0
 //
-// Values are written with 17 significant digits, so a restart continues
-// from the same positions and velocities to the last bit. Contact history
+// (w: the angular velocity, rad/s; a row without it, as written before
+// rotation existed, reads as w = 0.) Values are written with 17 significant
+// digits, so a restart continues from the same positions and velocities to
+// the last bit. Contact history
 // (tangential springs) is not part of the state: a restarted run re-forms it.
 #pragma once
 

@@ -33,7 +33,7 @@ VtkSeriesWriter::VtkSeriesWriter(std::string directory, std::string stem)
     std::filesystem::create_directories(directory_);
 }
 
-std::string VtkSeriesWriter::write(const Particles& p, double time)
+std::string VtkSeriesWriter::write(const Particles& p, double time, bool rotation)
 {
     const std::string name = stem_ + "_" + std::to_string(frames_.size()) + ".vtp";
     const std::string path = directory_ + "/" + name;
@@ -51,6 +51,7 @@ std::string VtkSeriesWriter::write(const Particles& p, double time)
     writeScalarArray(os, "diameter", "Float64", p.diameter);
     writeVectorArray(os, "velocity", p.velocity);
     writeVectorArray(os, "force", p.force);
+    if (rotation) writeVectorArray(os, "angularVelocity", p.angularVelocity);
     os << "      </PointData>\n      <Points>\n";
     writeVectorArray(os, "position", p.position);
     os << "      </Points>\n      <Verts>\n"

@@ -1,7 +1,8 @@
 // magDEM: particle output for ParaView as a VTK PolyData series.
 //
 // Each call of write() makes <dir>/<stem>_<index>.vtp (XML PolyData, one
-// vertex per particle, point data: id, diameter, velocity, force) and
+// vertex per particle, point data: id, diameter, velocity, force, and with
+// rotation angularVelocity) and
 // rewrites <dir>/<stem>.vtp.series, the JSON index with the times that
 // ParaView reads as one time series.
 #pragma once
@@ -18,8 +19,8 @@ class VtkSeriesWriter {
 public:
     VtkSeriesWriter(std::string directory, std::string stem);
 
-    // Returns the path of the file written.
-    std::string write(const Particles& particles, double time);
+    // Returns the path of the file written. rotation: also the angular velocities.
+    std::string write(const Particles& particles, double time, bool rotation = false);
 
     // Continue an existing series from time t: keep the frames of the
     // index file up to t (the restart state itself), drop the later ones

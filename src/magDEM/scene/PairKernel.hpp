@@ -9,6 +9,10 @@
 // the same for every pair, so Simulation computes them once
 // (PairLaws::uniform) and the loop reads neither diameters nor masses of j.
 // Otherwise they are computed per contact.
+//
+// Rotation (the template parameter Rot, only with contact): the contact
+// velocity includes the spin of both spheres and the tangential force adds
+// its torque to both (doc/models/rotation.md, R1-R3).
 #pragma once
 
 #include "magDEM/core/Domain.hpp"
@@ -60,7 +64,8 @@ inline double periodicImage(double d, double length, double halfLength)
 
 // Adds the pair forces of the list rows [firstRow, lastRow) to `force`
 // (indexed like the particles; Newton's third law applied, so entries outside
-// the rows change too). Returns the largest overlap / allowed overlap seen.
+// the rows change too), and with Rot their torques to `torque` (else unused).
+// Returns the largest overlap / allowed overlap seen.
 // Rows are independent, so disjoint row ranges may run concurrently, each
 // into its own force array (Simulation sums them in a fixed order).
 //
@@ -71,11 +76,12 @@ inline double periodicImage(double d, double length, double halfLength)
 // set; the second evaluates the laws on the kept pairs of the whole block.
 // A dense bed has about as many open as closed pairs in its list, so one
 // pass per row would mispredict the contact test half the time.
-template <bool VdW, bool DL, bool Dip, bool Cont>
-double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRow, Index lastRow,
-                            const Domain& domain, NeighbourList& list, const PairLaws& laws,
-                            double dt)
+template <bool VdW, bool DL, bool Dip, bool Cont, bool Rot>
+double accumulatePairForces(const Particles& p, Vec3* const force, [[maybe_unused]] Vec3* const torque,
+                            Index firstRow, Index lastRow, const Domain& domain,
+                            NeighbourList& list, const PairLaws& laws, double dt)
 {
+    static_assert(Cont || !Rot, "rotation acts through the contact");
     constexpr bool longRange = VdW || DL || Dip;
     constexpr Index blockRows = 64;
     constexpr Index prefetchDistance = 16; // list entries
@@ -85,6 +91,7 @@ double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRo
     Vec3* const history = list.history().data();
     const Vec3* const x = p.position.data();
     const Vec3* const v = p.velocity.data();
+    [[maybe_unused]] const Vec3* const w = p.angularVelocity.data();
     const Index lastEntry = offsets[lastRow] - 1;
     const Vec3 L = domain.length();
     const double Lx = L.x(), Ly = L.y();
@@ -164,15 +171,29 @@ double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRo
                     const double r = std::sqrt(r2);
                     const double overlap = contactDistance - r;
                     const Vec3 normal = rij * (1.0 / r);
+                    const auto contactForce = [&](const Contact::PairCoefficients& c) -> Vec3 {
+                        if constexpr (Rot) {
+                            // (R1) lever arms to the contact point, (R2) its
+                            // relative velocity, (R3) the torques.
+                            const double leverI = ai - 0.5 * overlap, leverJ = aj - 0.5 * overlap;
+                            const Vec3 vContact = v[i] - v[j] - (leverI * w[i] + leverJ * w[j]).cross(normal);
+                            const Contact::Parts parts = laws.contact->forceParts(
+                                c, normal, overlap, vContact, history[k], dt);
+                            const Vec3 moment = parts.tangential.cross(normal);
+                            torque[i] += leverI * moment;
+                            torque[j] += leverJ * moment;
+                            return parts.normal + parts.tangential;
+                        } else {
+                            return laws.contact->force(c, normal, overlap, v[i] - v[j], history[k], dt);
+                        }
+                    };
                     double overlapRatio;
                     if (uniform) {
-                        f += laws.contact->force(uniform->contact, normal, overlap, v[i] - v[j],
-                                                 history[k], dt);
+                        f += contactForce(uniform->contact);
                         overlapRatio = overlap * uniform->inverseAllowedOverlap;
                     } else {
                         const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-                        f += laws.contact->force(laws.contact->coefficients(ai, aj, meff), normal,
-                                                 overlap, v[i] - v[j], history[k], dt);
+                        f += contactForce(laws.contact->coefficients(ai, aj, meff));
                         const double dij = 4.0 * ai * aj / contactDistance; // harmonic mean diameter
                         overlapRatio = overlap / (laws.allowedOverlapFraction * dij);
                     }

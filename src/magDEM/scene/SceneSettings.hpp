@@ -35,6 +35,7 @@ struct MagneticField {
 struct WallSettings {
     bool filterMedium = true;   // contact wall at domain.lo.z, no sliding
     bool liquidSurface = true;  // frictionless wall at domain.hi.z (moves with the filtrate)
+    bool filterMediumSliding = false; // the filter medium with the Coulomb limit (S11)
 };
 
 struct IntegrationSettings {
@@ -64,6 +65,11 @@ struct SceneSettings {
     VanDerWaals::Params vanDerWaals;
     DoubleLayer::Params doubleLayer;
     Contact::Params contact;
+    // Rotation of the spheres (doc/models/rotation.md): angular velocities
+    // integrated from the contact torques, the contact velocity includes
+    // them, and with drag the rotational Stokes torque acts. Off: as the
+    // source, tangential forces act on translation only.
+    bool rotation = false;
     WallSettings walls;
     IntegrationSettings integration;
     NeighbourSettings neighbours;

@@ -19,14 +19,17 @@ namespace magDEM {
 
 namespace {
 
-using PairKernel = double (*)(const Particles&, Vec3*, Index, Index, const Domain&, NeighbourList&,
-                              const PairLaws&, double);
+using PairKernel = double (*)(const Particles&, Vec3*, Vec3*, Index, Index, const Domain&,
+                              NeighbourList&, const PairLaws&, double);
 
+// Bit 16 (rotation) counts only with contact (bit 8): rotation without
+// contact has no pair torque and shares the kernel without rotation.
 template <unsigned Mask>
 constexpr PairKernel kernelFor()
 {
-    return &accumulatePairForces<(Mask & 1u) != 0, (Mask & 2u) != 0, (Mask & 4u) != 0,
-                                 (Mask & 8u) != 0>;
+    constexpr bool contact = (Mask & 8u) != 0;
+    return &accumulatePairForces<(Mask & 1u) != 0, (Mask & 2u) != 0, (Mask & 4u) != 0, contact,
+                                 contact && (Mask & 16u) != 0>;
 }
 
 template <unsigned... Masks>
@@ -35,8 +38,8 @@ constexpr std::array<PairKernel, sizeof...(Masks)> kernelTable(std::integer_sequ
     return {kernelFor<Masks>()...};
 }
 
-// All 16 combinations of (vdW, double layer, dipole, contact).
-constexpr auto pairKernels = kernelTable(std::make_integer_sequence<unsigned, 16>{});
+// All combinations of (vdW, double layer, dipole, contact, rotation).
+constexpr auto pairKernels = kernelTable(std::make_integer_sequence<unsigned, 32>{});
 
 double largestDiameter(const Particles& p)
 {
@@ -67,6 +70,10 @@ SceneSettings resolvedSettings(const SceneSettings& settings, const Particles& p
     if (settings.threads < 1 || (settings.threads > 1 && !Simulation::threadsSupported()))
         throw std::invalid_argument("magDEM: threads = " + std::to_string(settings.threads)
                                     + " is not possible; use 1, or more with a build with OpenMP");
+    if (settings.rotation && !makeIntegrator(settings.integration.integrator)->integratesRotation())
+        throw std::invalid_argument("magDEM: rotation is not integrated by integrator '"
+                                    + settings.integration.integrator
+                                    + "'; use integrator exponentialVerlet, or rotation off");
     SceneSettings resolved = settings;
     resolved.magnetisation.langevin.solidDensity = settings.solidDensity;
     resolved.contact.forceScale = resolveForceScale(resolved, meanDiameter(particles));
@@ -124,7 +131,13 @@ Simulation::Simulation(const SceneSettings& settings, Particles particles)
         drag_.coefficient.resize(particles_.size());
         for (Index i = 0; i < particles_.size(); ++i)
             drag_.coefficient[i] = stokes.coefficient(particles_.diameter[i]);
+        if (settings_.rotation) {
+            drag_.rotationalCoefficient.resize(particles_.size());
+            for (Index i = 0; i < particles_.size(); ++i)
+                drag_.rotationalCoefficient[i] = stokes.rotationalCoefficient(particles_.diameter[i]);
+        }
     }
+    integrator_->setRotation(settings_.rotation);
     updateMagnetisation();
     timeStep_ = settings_.integration.timeStep > 0.0 ? settings_.integration.timeStep
                                                      : mobilityTimeStep();
@@ -216,6 +229,7 @@ void Simulation::refreshSlowCadence()
     permuteValues(wallHistory_, order);
     permuteValues(drag_.liquidVelocity, order);
     if (drag_.active()) permuteValues(drag_.coefficient, order);
+    if (drag_.rotationalActive()) permuteValues(drag_.rotationalCoefficient, order);
     neighbours_->build(particles_, settings_.domain);
 }
 
@@ -261,6 +275,7 @@ void Simulation::computeForces()
 {
     // The sum starts from the one-body forces (gravity-buoyancy, magnetic gradient).
     std::copy(externalForce_.begin(), externalForce_.end(), particles_.force.begin());
+    if (settings_.rotation) std::fill(particles_.torque.begin(), particles_.torque.end(), Vec3::Zero());
     maxOverlapRatio_ = 0.0;
     if (anyPairForce(settings_.models)) addPairForces();
     if (settings_.models.contact) addWallForces();
@@ -270,7 +285,8 @@ void Simulation::addPairForces()
 {
     const auto& m = settings_.models;
     const unsigned mask = (m.vanDerWaals ? 1u : 0u) | (m.doubleLayer ? 2u : 0u)
-                          | (m.dipole ? 4u : 0u) | (m.contact ? 8u : 0u);
+                          | (m.dipole ? 4u : 0u) | (m.contact ? 8u : 0u)
+                          | (settings_.rotation ? 16u : 0u);
     const PairLaws laws{&vanDerWaals_, &doubleLayer_, &dipole_, &contact_, &moment_,
                         settings_.field.direction, cutoffFactor_,
                         settings_.contact.allowedOverlapFraction, uniformPair_.get()};
@@ -278,17 +294,17 @@ void Simulation::addPairForces()
     const Index n = particles_.size();
     const int threads = std::max(1, std::min<int>(settings_.threads, n));
     if (threads == 1) {
-        maxOverlapRatio_ = kernel(particles_, particles_.force.data(), 0, n, settings_.domain,
-                                  *neighbours_, laws, timeStep_);
+        maxOverlapRatio_ = kernel(particles_, particles_.force.data(), particles_.torque.data(), 0,
+                                  n, settings_.domain, *neighbours_, laws, timeStep_);
         return;
     }
 #ifdef _OPENMP
     // Thread t takes a contiguous range of rows holding about 1/threads of
-    // the list entries and writes its forces to its own array (thread 0: the
-    // particles' own); the arrays are then summed in thread order, so the
-    // result is the same on every run with this thread count. In the half
-    // list j > i, so thread t only writes entries >= rows[t]; its array is
-    // cleared as it is summed, ready for the next step.
+    // the list entries and writes its forces (and torques) to its own arrays
+    // (thread 0: the particles' own); the arrays are then summed in thread
+    // order, so the result is the same on every run with this thread count.
+    // In the half list j > i, so thread t only writes entries >= rows[t]; its
+    // arrays are cleared as they are summed, ready for the next step.
     const auto& offsets = neighbours_->offsets();
     std::vector<Index> rows(threads + 1, n);
     rows[0] = 0;
@@ -297,14 +313,21 @@ void Simulation::addPairForces()
         rows[t] = static_cast<Index>(std::lower_bound(offsets.begin(), offsets.end(), entries)
                                      - offsets.begin());
     }
+    const bool rotation = settings_.rotation;
     threadForce_.resize(std::size_t(threads - 1) * n, Vec3::Zero());
+    if (rotation) threadTorque_.resize(threadForce_.size(), Vec3::Zero());
     const auto threadArray = [&](int t) { return threadForce_.data() + std::size_t(t - 1) * n; };
+    const auto threadTorqueArray = [&](int t) {
+        return rotation ? threadTorque_.data() + std::size_t(t - 1) * n : nullptr;
+    };
     Vec3* const force = particles_.force.data();
+    Vec3* const torque = particles_.torque.data();
     double worst = 0.0;
 #pragma omp parallel num_threads(threads) reduction(max : worst)
     {
         const int t = omp_get_thread_num();
-        worst = kernel(particles_, t == 0 ? force : threadArray(t), rows[t], rows[t + 1],
+        worst = kernel(particles_, t == 0 ? force : threadArray(t),
+                       t == 0 ? torque : threadTorqueArray(t), rows[t], rows[t + 1],
                        settings_.domain, *neighbours_, laws, timeStep_);
 #pragma omp barrier
 #pragma omp for schedule(static) nowait
@@ -312,13 +335,17 @@ void Simulation::addPairForces()
             for (int s = 1; s < threads && rows[s] <= i; ++s) {
                 force[i] += threadArray(s)[i];
                 threadArray(s)[i].setZero();
+                if (rotation) {
+                    torque[i] += threadTorqueArray(s)[i];
+                    threadTorqueArray(s)[i].setZero();
+                }
             }
     }
     maxOverlapRatio_ = worst;
 #endif
 }
 
-Vec3 Simulation::wallForceOn(Index i, Vec3& filterHistory) const
+Vec3 Simulation::wallForceOn(Index i, Vec3& filterHistory, Vec3& torque) const
 {
     const Domain& box = settings_.domain;
     const UniformPair* uniform = uniformPair_.get();
@@ -330,7 +357,18 @@ Vec3 Simulation::wallForceOn(Index i, Vec3& filterHistory) const
         const double overlap = a - (x.z() - box.lo.z());
         if (overlap > 0.0) {
             const auto c = uniform ? uniform->wall : contact_.wallCoefficients(a, particles_.mass[i]);
-            f += contact_.wallForce(c, Vec3::UnitZ(), overlap, v, filterHistory, timeStep_, true);
+            const bool noSlip = !settings_.walls.filterMediumSliding;
+            if (settings_.rotation) {
+                // The contact point lies on the wall plane (rotation.md, R7).
+                const double lever = a - overlap;
+                const Vec3 vContact = v - lever * particles_.angularVelocity[i].cross(Vec3::UnitZ());
+                const Contact::Parts parts = contact_.forceParts(c, Vec3::UnitZ(), overlap, vContact,
+                                                                 filterHistory, timeStep_, !noSlip);
+                torque += lever * parts.tangential.cross(Vec3::UnitZ());
+                f += parts.normal + parts.tangential;
+            } else {
+                f += contact_.wallForce(c, Vec3::UnitZ(), overlap, v, filterHistory, timeStep_, noSlip);
+            }
         } else {
             filterHistory.setZero();
         }
@@ -339,7 +377,7 @@ Vec3 Simulation::wallForceOn(Index i, Vec3& filterHistory) const
         const double overlap = a - (box.hi.z() - x.z());
         if (overlap > 0.0) {
             const auto c = uniform ? uniform->surface : surfaceContact_.wallCoefficients(a, particles_.mass[i]);
-            Vec3 noHistory = Vec3::Zero(); // frictionless: no tangential spring
+            Vec3 noHistory = Vec3::Zero(); // frictionless: no tangential spring, no torque
             const Vec3 vRel = v - surfaceVelocity_ * Vec3::UnitZ(); // the surface moves
             f += surfaceContact_.wallForce(c, -Vec3::UnitZ(), overlap, vRel, noHistory, timeStep_, false);
         }
@@ -358,7 +396,7 @@ void Simulation::addWallForces()
         const double a = 0.5 * particles_.diameter[i];
         const double z = particles_.position[i].z();
         if ((filter && z - box.lo.z() < a) || (surface && box.hi.z() - z < a))
-            particles_.force[i] += wallForceOn(i, wallHistory_[i]);
+            particles_.force[i] += wallForceOn(i, wallHistory_[i], particles_.torque[i]);
         else if (wallHistory_[i] != Vec3::Zero())
             wallHistory_[i].setZero();
     }
@@ -378,7 +416,8 @@ Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
                             : Vec3::Zero();
     b.vanDerWaals = b.doubleLayer = b.dipole = b.contact = Vec3::Zero();
     Vec3 history = wallHistory_[i];
-    b.walls = settings_.models.contact ? wallForceOn(i, history) : Vec3::Zero();
+    Vec3 wallTorque = Vec3::Zero();
+    b.walls = settings_.models.contact ? wallForceOn(i, history, wallTorque) : Vec3::Zero();
     const double ai = 0.5 * d;
     for (Index j = 0; j < p.size(); ++j) {
         if (j == i) continue;
@@ -394,8 +433,12 @@ Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
         if (settings_.models.contact && r < ai + aj) {
             Vec3 history = Vec3::Zero(); // elastic and damping part; the spring is not replayed
             const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-            b.contact += contact_.force(rij / r, ai + aj - r, p.velocity[i] - p.velocity[j], meff, ai, aj,
-                                        history, timeStep_);
+            const double overlap = ai + aj - r;
+            Vec3 vContact = p.velocity[i] - p.velocity[j];
+            if (settings_.rotation) // (R1), (R2) of doc/models/rotation.md
+                vContact -= ((ai - 0.5 * overlap) * p.angularVelocity[i]
+                             + (aj - 0.5 * overlap) * p.angularVelocity[j]).cross(rij / r);
+            b.contact += contact_.force(rij / r, overlap, vContact, meff, ai, aj, history, timeStep_);
         }
     }
     return b;

@@ -74,8 +74,9 @@ private:
     void computeForces();
     void addPairForces();
     void addWallForces();
-    // Filter medium and liquid surface on particle i; updates its history.
-    Vec3 wallForceOn(Index i, Vec3& filterHistory) const;
+    // Filter medium and liquid surface on particle i; updates its history
+    // and, with rotation, adds the wall's torque to `torque`.
+    Vec3 wallForceOn(Index i, Vec3& filterHistory, Vec3& torque) const;
     void wrapPositions();
     void refreshSlowCadence();
     void updateMagnetisation();
@@ -104,6 +105,7 @@ private:
     std::vector<double> moment_;        // dipole moment magnitude [A m^2]
     std::vector<Vec3> wallHistory_;     // tangential spring at the filter medium
     std::vector<Vec3> threadForce_;     // pair forces of threads 1, 2, ... (threads > 1)
+    std::vector<Vec3> threadTorque_;    // their pair torques (threads > 1, rotation)
 
     double magnetisation_ = 0.0;
     double cutoffFactor_ = 0.0;   // pair cut-off / (a_i + a_j)

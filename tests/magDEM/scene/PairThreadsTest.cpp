@@ -13,7 +13,7 @@ using namespace magDEM;
 namespace {
 
 // Reference scene (all forces) in a small periodic box, polydisperse beads.
-Particles runReferenceScene(int threads, int steps)
+Particles runReferenceScene(int threads, int steps, bool rotation = false)
 {
     SceneSettings s;
     s.domain.hi = Vec3(4e-5, 4e-5, 6e-5);
@@ -21,6 +21,7 @@ Particles runReferenceScene(int threads, int steps)
     s.field.gradient = 38.2 * 0.05;
     s.integration.timeStep = 1e-7;
     s.threads = threads;
+    s.rotation = rotation;
     InsertionSettings insert;
     insert.solidFraction = 0.15;
     insert.diameterSpread = 0.1;
@@ -45,19 +46,29 @@ TEST(PairThreads, FixedThreadCountGivesBitwiseIdenticalTrajectory)
 TEST(PairThreads, ThreadsChangeTheTrajectoryOnlyByRoundOff)
 {
     // Few steps: round-off differences have not yet been amplified by the
-    // chaotic many-body motion.
+    // chaotic many-body motion. With rotation, the spins too, after 100
+    // steps (the first contacts form after about 50).
     if (!Simulation::threadsSupported()) GTEST_SKIP() << "magDEM built without OpenMP";
-    const Particles serial = runReferenceScene(1, 20);
-    const Particles parallel = runReferenceScene(2, 20);
-    ASSERT_EQ(serial.size(), parallel.size());
-    ASSERT_EQ(serial.id, parallel.id);
-    double scale = 0.0, largest = 0.0;
-    for (Index i = 0; i < serial.size(); ++i) {
-        scale = std::max(scale, serial.velocity[i].norm());
-        largest = std::max(largest, (serial.velocity[i] - parallel.velocity[i]).norm());
+    for (const bool rotation : {false, true}) {
+        const int steps = rotation ? 100 : 20;
+        const Particles serial = runReferenceScene(1, steps, rotation);
+        const Particles parallel = runReferenceScene(2, steps, rotation);
+        ASSERT_EQ(serial.size(), parallel.size());
+        ASSERT_EQ(serial.id, parallel.id);
+        double scale = 0.0, largest = 0.0, spinScale = 0.0, spinLargest = 0.0;
+        for (Index i = 0; i < serial.size(); ++i) {
+            scale = std::max(scale, serial.velocity[i].norm());
+            largest = std::max(largest, (serial.velocity[i] - parallel.velocity[i]).norm());
+            spinScale = std::max(spinScale, serial.angularVelocity[i].norm());
+            spinLargest = std::max(spinLargest,
+                                   (serial.angularVelocity[i] - parallel.angularVelocity[i]).norm());
+        }
+        ASSERT_GT(scale, 0.0);
+        EXPECT_LT(largest, 1e-9 * scale) << "rotation " << rotation;
+        if (!rotation) continue;
+        ASSERT_GT(spinScale, 0.0);
+        EXPECT_LT(spinLargest, 1e-9 * spinScale);
     }
-    ASSERT_GT(scale, 0.0);
-    EXPECT_LT(largest, 1e-9 * scale);
 }
 
 TEST(PairThreads, InvalidThreadCountIsRefused)
