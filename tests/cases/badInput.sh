@@ -20,6 +20,17 @@ expectFailure log.range magFiltFoam
 check "range error names entry and range" logHas log.range "Entry 'muStatic' of dictionary .*magDEMProperties.*contactProps.? is -1; expected a value in \[0, 10\]"
 
 cp props.orig $props
+setEntry $props contactProps/rotation on
+setEntry $props integration/integrator ABM3
+expectFailure log.rotation magFiltFoam
+check "rotation with ABM3 names both entries" logHas log.rotation "Entry 'rotation' of dictionary .*contactProps is on, but entry 'integrator' of .*integration is ABM3"
+
+cp props.orig $props
+setEntry $props integration/threads 0
+expectFailure log.threads magFiltFoam
+check "threads range error" logHas log.threads "Entry 'threads' of dictionary .*integration.? is 0; expected a value in \[1, "
+
+cp props.orig $props
 setEntry $props flowModel turbulent
 expectFailure log.flowModel magFiltFoam
 check "unknown flow model lists valid ones" logHas log.flowModel "Unknown flowModel type turbulent"

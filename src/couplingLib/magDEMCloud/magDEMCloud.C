@@ -128,7 +128,10 @@ void Foam::magDEMCloud::writeParticles()
     mkDir(state.path());
     guarded("writing the particles", [&]
     {
-        writer_.write(simulation_->particles(), mesh_.time().value());
+        writer_.write
+        (
+            simulation_->particles(), mesh_.time().value(), simulation_->settings().rotation
+        );
         magDEM::writeParticleState(state, simulation_->particles());
     });
 }

@@ -5,8 +5,10 @@
 
 #include "magDEM/integrators/Integrator.hpp"
 #include "magDEM/scene/Insertion.hpp"
+#include "magDEM/scene/Simulation.hpp"
 
 #include <stdexcept>
+#include <thread>
 
 namespace
 {
@@ -153,6 +155,8 @@ void readPairLaws(const dictionary& parent, magDEM::SceneSettings& s)
     k.restitution = checkedScalar(c, "restitution", 1e-6, 1.0, k.restitution);
     k.muStatic = checkedScalar(c, "muStatic", 0.0, 10.0, k.muStatic);
     k.muDynamic = checkedScalar(c, "muDynamic", 0.0, k.muStatic, k.muDynamic);
+    // rotation of the spheres (doc/models/rotation.md); off as in the source
+    s.rotation = c.getOrDefault<Switch>("rotation", false);
 }
 
 void readNumerics(const dictionary& parent, magDEM::SceneSettings& s)
@@ -167,10 +171,31 @@ void readNumerics(const dictionary& parent, magDEM::SceneSettings& s)
     i.timeStep = checkedScalar(in, "timeStep", 0.0, 1.0, 0.0);
     i.timeStepFactor = checkedScalar(in, "timeStepFactor", 1e-6, 10.0, i.timeStepFactor);
     i.slowInterval = checkedLabel(in, "slowInterval", 1, 1000000, i.slowInterval);
+    // threads of the pair loop: more than 1 only in a build with OpenMP
+    const label maxThreads =
+        magDEM::Simulation::threadsSupported() ? label(std::thread::hardware_concurrency()) : 1;
+    s.threads = checkedLabel(in, "threads", 1, max(maxThreads, 1), s.threads);
 
     const dictionary w(optionalDict(parent, "walls"));
     s.walls.filterMedium = w.getOrDefault<Switch>("filterMedium", true);
     s.walls.liquidSurface = w.getOrDefault<Switch>("liquidSurface", true);
+    s.walls.filterMediumSliding = w.getOrDefault<Switch>("filterMediumSliding", false);
+}
+
+// Rotation needs an integrator that advances the angular velocities.
+void checkRotationIntegrator(const dictionary& dict, const magDEM::SceneSettings& s)
+{
+    if (!s.rotation) return;
+    const word integrator(s.integration.integrator);
+    if (!magDEM::makeIntegrator(integrator)->integratesRotation())
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry 'rotation' of dictionary " << dict.name()
+            << "/contactProps is on, but entry 'integrator' of "
+            << dict.name() << "/integration is " << integrator
+            << ", which does not integrate rotation; use exponentialVerlet,"
+            << " or rotation off" << exit(FatalIOError);
+    }
 }
 
 } // End anonymous namespace
@@ -189,6 +214,7 @@ magDEM::SceneSettings Foam::magDEMInput::readSceneSettings
     readField(dict, s);
     readPairLaws(dict, s);
     readNumerics(dict, s);
+    checkRotationIntegrator(dict, s);
     return s;
 }
 
