@@ -78,11 +78,20 @@ struct Dipole {
     // Both moments along the unit vector mhat (the common case: the field).
     Vec3 forceAligned(const Vec3& rij, double mi, double mj, const Vec3& mhat) const
     {
-        const double invR = 1.0 / rij.norm();
+        return forceAlignedFrom(rij, 1.0 / rij.norm(), pairPrefactor(mi, mj), mhat);
+    }
+
+    // 3 mu_0 |m_i||m_j| / (4 pi), N m^4: the pair's constant in forceAligned.
+    static double pairPrefactor(double mi, double mj) { return 3.0 * muOver4Pi * mi * mj; }
+
+    // forceAligned for a pair loop that has invR = 1/|rij| and the pair's
+    // prefactor already (the same value to the last bit).
+    Vec3 forceAlignedFrom(const Vec3& rij, double invR, double prefactor, const Vec3& mhat) const
+    {
         const Vec3 n = rij * invR;
         const double c = mhat.dot(n);
         const double invR2 = invR * invR;
-        const double scale = 3.0 * muOver4Pi * mi * mj * invR2 * invR2;
+        const double scale = prefactor * invR2 * invR2;
         return scale * (2.0 * c * mhat + (1.0 - 5.0 * c * c) * n);
     }
 

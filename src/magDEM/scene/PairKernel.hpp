@@ -45,6 +45,7 @@ struct PairLaws {
     const Dipole* dipole;
     const Contact* contact;
     const std::vector<double>* moment; // dipole moment magnitudes [A m^2]
+    double uniformDipolePrefactor;     // monodisperse: Dipole::pairPrefactor of every pair
     Vec3 momentDirection;
     double cutoffFactor;               // pair cut-off = cutoffFactor (a_i + a_j)
     double allowedOverlapFraction;     // for the overlap diagnosis
@@ -156,32 +157,43 @@ double accumulatePairForces(const Particles& p, Vec3* const force, [[maybe_unuse
             const double ai = radius(i), aj = radius(j);
             const double contactDistance = ai + aj;
             Vec3 f = Vec3::Zero();
+            // |rij| and its inverse, once per pair for all laws that need them
+            [[maybe_unused]] double r = 0.0, invR = 0.0;
+            if constexpr (longRange) r = std::sqrt(r2);
+            if constexpr (Dip) invR = 1.0 / r;
             if constexpr (VdW || DL) {
-                const double r = std::sqrt(r2);
                 double radial = 0.0;
                 if constexpr (VdW) radial += laws.vanDerWaals->radialForce(r, ai, aj);
                 if constexpr (DL) radial += laws.doubleLayer->radialForce(r, ai, aj);
                 f += (radial / r) * rij;
             }
-            if constexpr (Dip)
-                f += laws.dipole->forceAligned(rij, (*laws.moment)[i], (*laws.moment)[j],
-                                               laws.momentDirection);
+            if constexpr (Dip) {
+                const double prefactor = uniform ? laws.uniformDipolePrefactor
+                                                 : Dipole::pairPrefactor((*laws.moment)[i], (*laws.moment)[j]);
+                f += laws.dipole->forceAlignedFrom(rij, invR, prefactor, laws.momentDirection);
+            }
             if constexpr (Cont) {
                 if (!longRange || r2 < contactDistance * contactDistance) {
-                    const double r = std::sqrt(r2);
+                    if constexpr (!longRange) r = std::sqrt(r2);
+                    if constexpr (!Dip) invR = 1.0 / r;
                     const double overlap = contactDistance - r;
-                    const Vec3 normal = rij * (1.0 / r);
-                    const auto contactForce = [&](const Contact::PairCoefficients& c) -> Vec3 {
+                    const Vec3 normal = rij * invR;
+                    const auto contactForce = [&](const Contact::PairCoefficients& c)
+                                                  __attribute__((always_inline)) -> Vec3 {
                         if constexpr (Rot) {
                             // (R1) lever arms to the contact point, (R2) its
                             // relative velocity, (R3) the torques.
+                            // Monodisperse: both lever arms are one.
                             const double leverI = ai - 0.5 * overlap, leverJ = aj - 0.5 * overlap;
-                            const Vec3 vContact = v[i] - v[j] - (leverI * w[i] + leverJ * w[j]).cross(normal);
+                            const Vec3 spin = uniform ? Vec3(leverI * (w[i] + w[j]))
+                                                      : Vec3(leverI * w[i] + leverJ * w[j]);
+                            const Vec3 vContact = v[i] - v[j] - spin.cross(normal);
                             const Contact::Parts parts = laws.contact->forceParts(
                                 c, normal, overlap, vContact, history[k], dt);
                             const Vec3 moment = parts.tangential.cross(normal);
-                            torque[i] += leverI * moment;
-                            torque[j] += leverJ * moment;
+                            const Vec3 torqueI = leverI * moment;
+                            torque[i] += torqueI;
+                            torque[j] += uniform ? torqueI : Vec3(leverJ * moment);
                             return parts.normal + parts.tangential;
                         } else {
                             return laws.contact->force(c, normal, overlap, v[i] - v[j], history[k], dt);

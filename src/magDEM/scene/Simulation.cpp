@@ -287,8 +287,10 @@ void Simulation::addPairForces()
     const unsigned mask = (m.vanDerWaals ? 1u : 0u) | (m.doubleLayer ? 2u : 0u)
                           | (m.dipole ? 4u : 0u) | (m.contact ? 8u : 0u)
                           | (settings_.rotation ? 16u : 0u);
+    const double uniformDipolePrefactor =
+        uniformPair_ ? Dipole::pairPrefactor(moment_.front(), moment_.front()) : 0.0;
     const PairLaws laws{&vanDerWaals_, &doubleLayer_, &dipole_, &contact_, &moment_,
-                        settings_.field.direction, cutoffFactor_,
+                        uniformDipolePrefactor, settings_.field.direction, cutoffFactor_,
                         settings_.contact.allowedOverlapFraction, uniformPair_.get()};
     const PairKernel kernel = pairKernels[mask];
     const Index n = particles_.size();

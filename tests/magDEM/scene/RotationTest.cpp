@@ -95,13 +95,16 @@ TEST(Rotation, SlidingSphereRollsAtFiveSeventhsOfItsSpeedAfterTheAnalyticTime)
     EXPECT_NEAR(q.angularVelocity[0].y() * a, 5.0 / 7.0 * v0, 0.01 * 5.0 / 7.0 * v0);
 }
 
-TEST(Rotation, ObliqueFrictionalCollisionConservesLinearAndAngularMomentum)
+class ObliqueCollision : public testing::TestWithParam<double> {};
+
+TEST_P(ObliqueCollision, ConservesLinearAndAngularMomentum)
 {
-    // Two spheres of different radii, spinning, hit off-centre in free
-    // space (no walls, no gravity, bounded axes): friction exchanges spin
-    // and orbital angular momentum. Sum of m v and of m x cross v + I omega
-    // are conserved to round-off: relative 1e-11 over the 3000 steps (a
-    // lever arm off by the overlap would miss by ~1e-3).
+    // Two spinning spheres of 1 mm and GetParam() (1.5 mm: the lever arms
+    // differ; 1 mm: the monodisperse path) hit off-centre in free space (no
+    // walls, no gravity, bounded axes): friction exchanges spin and orbital
+    // angular momentum. Sum of m v and of m x cross v + I omega are conserved
+    // to round-off: relative 1e-11 over the 3000 steps (a lever arm off by
+    // the overlap would miss by ~1e-3).
     SceneSettings s = drySpheres(0.5);
     s.models.gravity = false;
     s.walls.filterMedium = false;
@@ -109,7 +112,7 @@ TEST(Rotation, ObliqueFrictionalCollisionConservesLinearAndAngularMomentum)
     s.domain.hi = Vec3(0.02, 0.02, 0.02);
     Particles p;
     p.add(Vec3(0.0092, 0.0100, 0.0100), 1.0e-3, s.solidDensity, Vec3(0.2, 0.0, 0.01));
-    p.add(Vec3(0.0105, 0.0104, 0.0101), 1.5e-3, s.solidDensity, Vec3(-0.1, 0.0, 0.0));
+    p.add(Vec3(0.0105, 0.0104, 0.0101), GetParam(), s.solidDensity, Vec3(-0.1, 0.0, 0.0));
     p.angularVelocity[0] = Vec3(3.0, -20.0, 40.0);
     p.angularVelocity[1] = Vec3(-5.0, 10.0, 0.0);
     Simulation sim(s, p);
@@ -128,6 +131,8 @@ TEST(Rotation, ObliqueFrictionalCollisionConservesLinearAndAngularMomentum)
     EXPECT_LT((linearMomentum(q) - P0).norm(), 1e-11 * momentumScale);
     EXPECT_LT((angularMomentum(q) - L0).norm(), 1e-11 * orbitalScale);
 }
+
+INSTANTIATE_TEST_SUITE_P(Rotation, ObliqueCollision, testing::Values(1.5e-3, 1.0e-3));
 
 TEST(Rotation, SpinDecaysExactlyUnderRotationalStokesDrag)
 {
