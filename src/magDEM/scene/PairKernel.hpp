@@ -25,7 +25,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace magDEM {
@@ -63,6 +66,21 @@ inline double periodicImage(double d, double length, double halfLength)
     return d - (d > halfLength ? length : 0.0) + (d < -halfLength ? length : 0.0);
 }
 
+// Whether a tangential spring is set (a component != 0, as the floating-point
+// comparison: -0.0 counts as zero, NaN as set), by the bits without the sign:
+// three loads, two ors and a shift instead of three compares with NaN tests.
+inline bool springSet(const Vec3& h)
+{
+    std::uint64_t bits[3];
+    std::memcpy(bits, h.data(), sizeof bits);
+    return ((bits[0] | bits[1] | bits[2]) << 1) != 0;
+}
+
+// Scenes with more particles than this prefetch positions in the pair loop:
+// their positions (24 B each) exceed a core's L2 cache; smaller ones stay
+// in it and the prefetch would only cost instructions.
+inline constexpr Index prefetchAbove = 1 << 16;
+
 // Adds the pair forces of the list rows [firstRow, lastRow) to `force`
 // (indexed like the particles; Newton's third law applied, so entries outside
 // the rows change too), and with Rot their torques to `torque` (else unused).
@@ -76,7 +94,9 @@ inline double periodicImage(double d, double length, double halfLength)
 // pair law) and notes the open contacts whose tangential spring is still
 // set; the second evaluates the laws on the kept pairs of the whole block.
 // A dense bed has about as many open as closed pairs in its list, so one
-// pass per row would mispredict the contact test half the time.
+// pass per row would mispredict the contact test half the time. The first
+// pass is compiled for monodisperse scenes (constant reach, no diameter
+// read) and others, with and without prefetching (prefetchAbove).
 template <bool VdW, bool DL, bool Dip, bool Cont, bool Rot>
 double accumulatePairForces(const Particles& p, Vec3* const force, [[maybe_unused]] Vec3* const torque,
                             Index firstRow, Index lastRow, const Domain& domain,
@@ -119,30 +139,49 @@ double accumulatePairForces(const Particles& p, Vec3* const force, [[maybe_unuse
         }
 
         // Pass 1: branch-free compaction (write always, advance on a hit).
-        Index kept = 0, released = 0;
-        for (Index i = first; i < last; ++i) {
-            const Vec3 xi = x[i];
-            const double ai = radius(i);
-            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
-                const Index j = neighbours[k];
-                // Large scenes: fetch the position of a later column ahead of use.
-                __builtin_prefetch(&x[neighbours[std::min(k + prefetchDistance, lastEntry)]]);
-                const Vec3 d = xi - x[j];
-                const Vec3 rij(periodicImage(d.x(), Lx, halfLx), periodicImage(d.y(), Ly, halfLy),
-                               d.z());
-                const double r2 = rij.squaredNorm();
-                const double contactDistance = ai + radius(j);
-                const double reach = longRange ? laws.cutoffFactor * contactDistance : contactDistance;
-                near[kept] = {rij, r2, i, k};
-                kept += r2 < reach * reach;
-                if constexpr (Cont) {
-                    const Vec3& h = history[k];
-                    opened[released] = k;
-                    released += (r2 >= contactDistance * contactDistance)
-                                & ((h.x() != 0.0) | (h.y() != 0.0) | (h.z() != 0.0));
+        const auto compact = [&](auto uniformScene, auto prefetch) {
+            constexpr bool monodisperse = decltype(uniformScene)::value;
+            // monodisperse: one contact distance and reach for all pairs
+            const double uniformContact = monodisperse ? 2.0 * uniform->radius : 0.0;
+            const double uniformReach = longRange ? laws.cutoffFactor * uniformContact : uniformContact;
+            const double uniformContact2 = uniformContact * uniformContact;
+            const double uniformReach2 = uniformReach * uniformReach;
+            Index kept = 0, released = 0;
+            for (Index i = first; i < last; ++i) {
+                const Vec3 xi = x[i];
+                const double ai = monodisperse ? 0.0 : 0.5 * p.diameter[i];
+                for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+                    const Index j = neighbours[k];
+                    // Large scenes: fetch the position of a later column ahead of use.
+                    if constexpr (decltype(prefetch)::value)
+                        __builtin_prefetch(&x[neighbours[std::min(k + prefetchDistance, lastEntry)]]);
+                    const Vec3 d = xi - x[j];
+                    const Vec3 rij(periodicImage(d.x(), Lx, halfLx),
+                                   periodicImage(d.y(), Ly, halfLy), d.z());
+                    const double r2 = rij.squaredNorm();
+                    double contact2 = uniformContact2, reach2 = uniformReach2;
+                    if constexpr (!monodisperse) {
+                        const double contactDistance = ai + 0.5 * p.diameter[j];
+                        const double reach = longRange ? laws.cutoffFactor * contactDistance
+                                                       : contactDistance;
+                        contact2 = contactDistance * contactDistance;
+                        reach2 = reach * reach;
+                    }
+                    near[kept] = {rij, r2, i, k};
+                    kept += r2 < reach2;
+                    if constexpr (Cont) {
+                        opened[released] = k;
+                        released += (r2 >= contact2) & springSet(history[k]);
+                    }
                 }
             }
-        }
+            return std::pair<Index, Index>(kept, released);
+        };
+        const bool prefetch = p.size() > prefetchAbove;
+        using Yes = std::true_type;
+        using No = std::false_type;
+        const auto [kept, released] = uniform ? (prefetch ? compact(Yes{}, Yes{}) : compact(Yes{}, No{}))
+                                              : (prefetch ? compact(No{}, Yes{}) : compact(No{}, No{}));
         // Contact open: the tangential spring is released (written only if
         // set, so open pairs leave their cache lines clean).
         for (Index c = 0; c < released; ++c) history[opened[c]].setZero();
