@@ -33,6 +33,26 @@ private:
     double z_ = std::numeric_limits<double>::quiet_NaN(); // never equal: first update computes
     double decay_ = 0.0, sourceWeight_ = 0.0;
 };
+
+// s / m of a kick without drag, divided again only when m changes (scenes
+// of one diameter: once per half kick; the same value, bit for bit).
+class KickWeight {
+public:
+    explicit KickWeight(double s) : s_(s) {}
+    double over(double m)
+    {
+        if (m != m_) {
+            m_ = m;
+            weight_ = s_ / m;
+        }
+        return weight_;
+    }
+
+private:
+    double s_;
+    double m_ = std::numeric_limits<double>::quiet_NaN();
+    double weight_ = 0.0;
+};
 } // namespace
 
 void ExponentialVerlet::halfKick(Particles& p, const LinearDrag& drag, double s) const
@@ -40,9 +60,10 @@ void ExponentialVerlet::halfKick(Particles& p, const LinearDrag& drag, double s)
     if (rotation_) halfKickRotation(p, drag, s);
     const Index n = p.size();
     if (!drag.active()) {
+        KickWeight kick(s);
         for (Index i = 0; i < n; ++i) {
             if (p.frozen[i]) continue;
-            p.velocity[i] += (s / p.mass[i]) * p.force[i];
+            p.velocity[i] += kick.over(p.mass[i]) * p.force[i];
         }
         return;
     }
@@ -60,9 +81,10 @@ void ExponentialVerlet::halfKickRotation(Particles& p, const LinearDrag& drag, d
 {
     const Index n = p.size();
     if (!drag.rotationalActive()) {
+        KickWeight kick(s);
         for (Index i = 0; i < n; ++i) {
             if (p.frozen[i]) continue;
-            p.angularVelocity[i] += (s / sphereMomentOfInertia(p.mass[i], p.diameter[i])) * p.torque[i];
+            p.angularVelocity[i] += kick.over(sphereMomentOfInertia(p.mass[i], p.diameter[i])) * p.torque[i];
         }
         return;
     }
