@@ -8,6 +8,10 @@
 // round(sqrt(N/16))), 16 layers, jittered by up to +-0.1 d per axis, random
 // velocities up to +-0.1 m/s per component; box nx 1.2 d x nx 1.2 d x 20 1.2 d.
 // Neighbour skin 0.2 d, as LIGGGHTS's 'neighbor 0.0002 bin'.
+// Rotation (--rotation 1, the default) as LIGGGHTS's 'fix nve/sphere': the
+// spheres spin (doc/models/rotation.md) and the wall has the Coulomb limit
+// (LIGGGHTS's wall slides at mu); --rotation 0: no rotation and the
+// no-slip filter medium (LIGGGHTS: bench/peers/in.settle-norotation).
 //
 // Parts (--parts, any of "A", "S", "B"):
 //   A  --steps steps right after insertion, --reps times  -> RESULT rows "fall"
@@ -21,7 +25,7 @@
 //
 //   magDEMBenchSettle --n 10000 [--parts ASB] [--steps 2000] [--settle 18000]
 //       [--dense-steps 2000] [--reps 3] [--bed DUMP] [--tile 1] [--dump FILE]
-//       [--seed 1] [--slow-interval 1000] [--threads 1]
+//       [--seed 1] [--slow-interval 1000] [--threads 1] [--rotation 1]
 #include "BenchSupport.hpp"
 
 #include "magDEM/core/Random.hpp"
@@ -40,7 +44,7 @@ constexpr double density = 2500.0;
 constexpr double spacing = 1.2 * diameter;
 constexpr int layers = 16;
 
-SceneSettings settleScene(const Domain& box, int slowInterval, int threads)
+SceneSettings settleScene(const Domain& box, int slowInterval, int threads, bool rotation)
 {
     SceneSettings s;
     s.domain = box;
@@ -58,6 +62,8 @@ SceneSettings settleScene(const Domain& box, int slowInterval, int threads)
     s.contact.muStatic = s.contact.muDynamic = 0.5;
     s.walls.filterMedium = true;
     s.walls.liquidSurface = false;
+    s.walls.filterMediumSliding = rotation;
+    s.rotation = rotation;
     s.integration.integrator = "exponentialVerlet"; // velocity Verlet without drag
     s.integration.timeStep = 1e-5;
     s.integration.slowInterval = slowInterval;
@@ -124,28 +130,31 @@ int main(int argc, char** argv)
     const std::uint64_t seed = static_cast<std::uint64_t>(opt.integer("seed", 1));
     const int slowInterval = static_cast<int>(opt.integer("slow-interval", 1000));
     const int threads = static_cast<int>(opt.integer("threads", 1));
+    const bool rotation = opt.integer("rotation", 1) != 0;
+    const auto scene = [&](const Domain& b) { return settleScene(b, slowInterval, threads, rotation); };
 
     const int nx = std::max(1, static_cast<int>(std::lround(std::sqrt(nRequested / 16.0))));
     const long n = long(layers) * nx * nx;
     const Domain box = boxFor(nx);
     std::cout << "# magDEM settle benchmark: N requested " << nRequested << " -> " << n << " (nx = "
-              << nx << "), threads " << threads << ", slowInterval " << slowInterval << "\n";
+              << nx << "), threads " << threads << ", slowInterval " << slowInterval << ", rotation "
+              << (rotation ? "on" : "off") << "\n";
 
     if (parts.find('A') != std::string::npos)
         for (int rep = 1; rep <= reps; ++rep) {
-            Simulation sim(settleScene(box, slowInterval, threads), jitteredLattice(nx, seed));
+            Simulation sim(scene(box), jitteredLattice(nx, seed));
             bench::printResult("fall", n, threads, steps, rep, bench::timeSteps(sim, steps));
             if (rep == 1) bench::printListStatistics("fall", sim);
         }
 
     std::optional<bench::Bed> settled;
     if (parts.find('S') != std::string::npos) {
-        Simulation sim(settleScene(box, slowInterval, threads), jitteredLattice(nx, seed));
+        Simulation sim(scene(box), jitteredLattice(nx, seed));
         const double t = bench::timeSteps(sim, steps + settle);
         std::cout << "# settle: " << steps + settle << " steps in " << t << " s, final KE "
                   << kineticEnergy(sim.particles()) << " J, " << sim.neighbourList().rebuildCount()
                   << " list builds\n";
-        printProfile(sim, "magDEM-settled");
+        printProfile(sim, rotation ? "magDEM-settled" : "magDEM-settled-norotation");
         if (!dumpPath.empty()) bench::writeDump(dumpPath, sim, steps + settle);
         settled = bench::Bed{sim.domain(), sim.particles()};
     }
@@ -162,7 +171,7 @@ int main(int argc, char** argv)
         }
         const long nBed = bed.particles.size();
         for (int rep = 1; rep <= reps; ++rep) {
-            Simulation sim(settleScene(bed.box, slowInterval, threads), bed.particles);
+            Simulation sim(scene(bed.box), bed.particles);
             bench::printResult("dense", nBed, threads, denseSteps, rep,
                                bench::timeSteps(sim, denseSteps));
             if (rep == 1) bench::printListStatistics("dense", sim);
