@@ -55,47 +55,48 @@ private:
 };
 } // namespace
 
-void ExponentialVerlet::halfKick(Particles& p, const LinearDrag& drag, double s) const
+namespace {
+// One pass over the particles: the translational half kick and, with
+// Rotation, the angular one (with or without drag each).
+template <bool Drag, bool Rotation, bool RotationalDrag>
+void kickAll(Particles& p, const LinearDrag& drag, double s)
 {
-    if (rotation_) halfKickRotation(p, drag, s);
+    RelaxationFactors translation(s), spin(s);
+    KickWeight kick(s), spinKick(s);
     const Index n = p.size();
-    if (!drag.active()) {
-        KickWeight kick(s);
-        for (Index i = 0; i < n; ++i) {
-            if (p.frozen[i]) continue;
+    for (Index i = 0; i < n; ++i) {
+        if (p.frozen[i]) continue;
+        if constexpr (Drag) {
+            const double gamma = drag.coefficient[i] / p.mass[i];
+            translation.update(gamma * s);
+            const Vec3 source = gamma * drag.liquidVelocity[i] + p.force[i] / p.mass[i];
+            p.velocity[i] = translation.decay() * p.velocity[i] + translation.sourceWeight() * source;
+        } else {
             p.velocity[i] += kick.over(p.mass[i]) * p.force[i];
         }
-        return;
-    }
-    RelaxationFactors factors(s);
-    for (Index i = 0; i < n; ++i) {
-        if (p.frozen[i]) continue;
-        const double gamma = drag.coefficient[i] / p.mass[i];
-        factors.update(gamma * s);
-        const Vec3 source = gamma * drag.liquidVelocity[i] + p.force[i] / p.mass[i];
-        p.velocity[i] = factors.decay() * p.velocity[i] + factors.sourceWeight() * source;
+        if constexpr (Rotation) {
+            const double inertia = sphereMomentOfInertia(p.mass[i], p.diameter[i]);
+            if constexpr (RotationalDrag) {
+                spin.update(drag.rotationalCoefficient[i] / inertia * s); // (R6)
+                p.angularVelocity[i] = spin.decay() * p.angularVelocity[i]
+                                       + (spin.sourceWeight() / inertia) * p.torque[i];
+            } else {
+                p.angularVelocity[i] += spinKick.over(inertia) * p.torque[i];
+            }
+        }
     }
 }
+} // namespace
 
-void ExponentialVerlet::halfKickRotation(Particles& p, const LinearDrag& drag, double s)
+void ExponentialVerlet::halfKick(Particles& p, const LinearDrag& drag, double s) const
 {
-    const Index n = p.size();
-    if (!drag.rotationalActive()) {
-        KickWeight kick(s);
-        for (Index i = 0; i < n; ++i) {
-            if (p.frozen[i]) continue;
-            p.angularVelocity[i] += kick.over(sphereMomentOfInertia(p.mass[i], p.diameter[i])) * p.torque[i];
-        }
-        return;
-    }
-    RelaxationFactors factors(s);
-    for (Index i = 0; i < n; ++i) {
-        if (p.frozen[i]) continue;
-        const double inertia = sphereMomentOfInertia(p.mass[i], p.diameter[i]);
-        factors.update(drag.rotationalCoefficient[i] / inertia * s); // (R6)
-        p.angularVelocity[i] = factors.decay() * p.angularVelocity[i]
-                               + (factors.sourceWeight() / inertia) * p.torque[i];
-    }
+    const bool withDrag = drag.active();
+    if (!rotation_)
+        withDrag ? kickAll<true, false, false>(p, drag, s) : kickAll<false, false, false>(p, drag, s);
+    else if (drag.rotationalActive())
+        withDrag ? kickAll<true, true, true>(p, drag, s) : kickAll<false, true, true>(p, drag, s);
+    else
+        withDrag ? kickAll<true, true, false>(p, drag, s) : kickAll<false, true, false>(p, drag, s);
 }
 
 void ExponentialVerlet::beginStep(Particles& p, const LinearDrag& drag, double dt)

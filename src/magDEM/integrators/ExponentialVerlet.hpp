@@ -27,10 +27,10 @@ public:
     void permute(const std::vector<Index>&) override {}
     void reset() override {}
     bool integratesRotation() const override { return true; }
+    bool movesPositionsAtEnd() const override { return false; } // endStep kicks only
 
 private:
     void halfKick(Particles& p, const LinearDrag& drag, double halfStep) const;
-    static void halfKickRotation(Particles& p, const LinearDrag& drag, double halfStep);
 };
 
 // phi1(z) = (1 - exp(-z))/z, accurate also for z -> 0.

@@ -39,6 +39,8 @@ public:
     virtual void permute(const std::vector<Index>& order) = 0;
     // Forget the history (the trajectory restarts, e.g. after a restart).
     virtual void reset() = 0;
+    // Whether endStep changes positions (then the caller wraps them again).
+    virtual bool movesPositionsAtEnd() const { return true; }
     // Whether the integrator can advance Particles::angularVelocity.
     virtual bool integratesRotation() const { return false; }
     // Rotation on: angular velocities follow Particles::torque (and the

@@ -246,7 +246,7 @@ void Simulation::step()
         neighbours_->build(particles_, settings_.domain);
     computeForces();
     integrator_->endStep(particles_, drag_, dt);
-    wrapPositions();
+    if (integrator_->movesPositionsAtEnd()) wrapPositions();
     time_ += dt;
     checkStability();
 }
