@@ -134,7 +134,14 @@ void Foam::magDEMCloud::writeParticles()
     mkDir(state.path());
     guarded("writing the particles", [&]
     {
-        if (writer_) writer_->write(simulation_->particles(), mesh_.time().value());
+        if (writer_)
+        {
+            writer_->write
+            (
+                simulation_->particles(), mesh_.time().value(),
+                simulation_->settings().rotation
+            );
+        }
         magDEM::writeParticleState(state, simulation_->particles());
     });
 }

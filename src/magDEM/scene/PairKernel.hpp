@@ -9,6 +9,10 @@
 // the same for every pair, so Simulation computes them once
 // (PairLaws::uniform) and the loop reads neither diameters nor masses of j.
 // Otherwise they are computed per contact.
+//
+// Rotation (the template parameter Rot, only with contact): the contact
+// velocity includes the spin of both spheres and the tangential force adds
+// its torque to both (doc/models/rotation.md, R1-R3).
 #pragma once
 
 #include "magDEM/core/Domain.hpp"
@@ -21,7 +25,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 namespace magDEM {
@@ -41,6 +48,7 @@ struct PairLaws {
     const Dipole* dipole;
     const Contact* contact;
     const std::vector<double>* moment; // dipole moment magnitudes [A m^2]
+    double uniformDipolePrefactor;     // monodisperse: Dipole::pairPrefactor of every pair
     Vec3 momentDirection;
     double cutoffFactor;               // pair cut-off = cutoffFactor (a_i + a_j)
     double allowedOverlapFraction;     // for the overlap diagnosis
@@ -58,9 +66,25 @@ inline double periodicImage(double d, double length, double halfLength)
     return d - (d > halfLength ? length : 0.0) + (d < -halfLength ? length : 0.0);
 }
 
+// Whether a tangential spring is set (a component != 0, as the floating-point
+// comparison: -0.0 counts as zero, NaN as set), by the bits without the sign:
+// three loads, two ors and a shift instead of three compares with NaN tests.
+inline bool springSet(const Vec3& h)
+{
+    std::uint64_t bits[3];
+    std::memcpy(bits, h.data(), sizeof bits);
+    return ((bits[0] | bits[1] | bits[2]) << 1) != 0;
+}
+
+// Scenes with more particles than this prefetch positions in the pair loop:
+// their positions (24 B each) exceed a core's L2 cache; smaller ones stay
+// in it and the prefetch would only cost instructions.
+inline constexpr Index prefetchAbove = 1 << 16;
+
 // Adds the pair forces of the list rows [firstRow, lastRow) to `force`
 // (indexed like the particles; Newton's third law applied, so entries outside
-// the rows change too). Returns the largest overlap / allowed overlap seen.
+// the rows change too), and with Rot their torques to `torque` (else unused).
+// Returns the largest overlap / allowed overlap seen.
 // Rows are independent, so disjoint row ranges may run concurrently, each
 // into its own force array (Simulation sums them in a fixed order).
 //
@@ -70,12 +94,15 @@ inline double periodicImage(double d, double length, double halfLength)
 // pair law) and notes the open contacts whose tangential spring is still
 // set; the second evaluates the laws on the kept pairs of the whole block.
 // A dense bed has about as many open as closed pairs in its list, so one
-// pass per row would mispredict the contact test half the time.
-template <bool VdW, bool DL, bool Dip, bool Cont>
-double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRow, Index lastRow,
-                            const Domain& domain, NeighbourList& list, const PairLaws& laws,
-                            double dt)
+// pass per row would mispredict the contact test half the time. The first
+// pass is compiled for monodisperse scenes (constant reach, no diameter
+// read) and others, with and without prefetching (prefetchAbove).
+template <bool VdW, bool DL, bool Dip, bool Cont, bool Rot>
+double accumulatePairForces(const Particles& p, Vec3* const force, [[maybe_unused]] Vec3* const torque,
+                            Index firstRow, Index lastRow, const Domain& domain,
+                            NeighbourList& list, const PairLaws& laws, double dt)
 {
+    static_assert(Cont || !Rot, "rotation acts through the contact");
     constexpr bool longRange = VdW || DL || Dip;
     constexpr Index blockRows = 64;
     constexpr Index prefetchDistance = 16; // list entries
@@ -85,6 +112,7 @@ double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRo
     Vec3* const history = list.history().data();
     const Vec3* const x = p.position.data();
     const Vec3* const v = p.velocity.data();
+    [[maybe_unused]] const Vec3* const w = p.angularVelocity.data();
     const Index lastEntry = offsets[lastRow] - 1;
     const Vec3 L = domain.length();
     const double Lx = L.x(), Ly = L.y();
@@ -111,30 +139,49 @@ double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRo
         }
 
         // Pass 1: branch-free compaction (write always, advance on a hit).
-        Index kept = 0, released = 0;
-        for (Index i = first; i < last; ++i) {
-            const Vec3 xi = x[i];
-            const double ai = radius(i);
-            for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
-                const Index j = neighbours[k];
-                // Large scenes: fetch the position of a later column ahead of use.
-                __builtin_prefetch(&x[neighbours[std::min(k + prefetchDistance, lastEntry)]]);
-                const Vec3 d = xi - x[j];
-                const Vec3 rij(periodicImage(d.x(), Lx, halfLx), periodicImage(d.y(), Ly, halfLy),
-                               d.z());
-                const double r2 = rij.squaredNorm();
-                const double contactDistance = ai + radius(j);
-                const double reach = longRange ? laws.cutoffFactor * contactDistance : contactDistance;
-                near[kept] = {rij, r2, i, k};
-                kept += r2 < reach * reach;
-                if constexpr (Cont) {
-                    const Vec3& h = history[k];
-                    opened[released] = k;
-                    released += (r2 >= contactDistance * contactDistance)
-                                & ((h.x() != 0.0) | (h.y() != 0.0) | (h.z() != 0.0));
+        const auto compact = [&](auto uniformScene, auto prefetch) {
+            constexpr bool monodisperse = decltype(uniformScene)::value;
+            // monodisperse: one contact distance and reach for all pairs
+            const double uniformContact = monodisperse ? 2.0 * uniform->radius : 0.0;
+            const double uniformReach = longRange ? laws.cutoffFactor * uniformContact : uniformContact;
+            const double uniformContact2 = uniformContact * uniformContact;
+            const double uniformReach2 = uniformReach * uniformReach;
+            Index kept = 0, released = 0;
+            for (Index i = first; i < last; ++i) {
+                const Vec3 xi = x[i];
+                const double ai = monodisperse ? 0.0 : 0.5 * p.diameter[i];
+                for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+                    const Index j = neighbours[k];
+                    // Large scenes: fetch the position of a later column ahead of use.
+                    if constexpr (decltype(prefetch)::value)
+                        __builtin_prefetch(&x[neighbours[std::min(k + prefetchDistance, lastEntry)]]);
+                    const Vec3 d = xi - x[j];
+                    const Vec3 rij(periodicImage(d.x(), Lx, halfLx),
+                                   periodicImage(d.y(), Ly, halfLy), d.z());
+                    const double r2 = rij.squaredNorm();
+                    double contact2 = uniformContact2, reach2 = uniformReach2;
+                    if constexpr (!monodisperse) {
+                        const double contactDistance = ai + 0.5 * p.diameter[j];
+                        const double reach = longRange ? laws.cutoffFactor * contactDistance
+                                                       : contactDistance;
+                        contact2 = contactDistance * contactDistance;
+                        reach2 = reach * reach;
+                    }
+                    near[kept] = {rij, r2, i, k};
+                    kept += r2 < reach2;
+                    if constexpr (Cont) {
+                        opened[released] = k;
+                        released += (r2 >= contact2) & springSet(history[k]);
+                    }
                 }
             }
-        }
+            return std::pair<Index, Index>(kept, released);
+        };
+        const bool prefetch = p.size() > prefetchAbove;
+        using Yes = std::true_type;
+        using No = std::false_type;
+        const auto [kept, released] = uniform ? (prefetch ? compact(Yes{}, Yes{}) : compact(Yes{}, No{}))
+                                              : (prefetch ? compact(No{}, Yes{}) : compact(No{}, No{}));
         // Contact open: the tangential spring is released (written only if
         // set, so open pairs leave their cache lines clean).
         for (Index c = 0; c < released; ++c) history[opened[c]].setZero();
@@ -149,30 +196,55 @@ double accumulatePairForces(const Particles& p, Vec3* const force, Index firstRo
             const double ai = radius(i), aj = radius(j);
             const double contactDistance = ai + aj;
             Vec3 f = Vec3::Zero();
+            // |rij| and its inverse, once per pair for all laws that need them
+            [[maybe_unused]] double r = 0.0, invR = 0.0;
+            if constexpr (longRange) r = std::sqrt(r2);
+            if constexpr (Dip) invR = 1.0 / r;
             if constexpr (VdW || DL) {
-                const double r = std::sqrt(r2);
                 double radial = 0.0;
                 if constexpr (VdW) radial += laws.vanDerWaals->radialForce(r, ai, aj);
                 if constexpr (DL) radial += laws.doubleLayer->radialForce(r, ai, aj);
                 f += (radial / r) * rij;
             }
-            if constexpr (Dip)
-                f += laws.dipole->forceAligned(rij, (*laws.moment)[i], (*laws.moment)[j],
-                                               laws.momentDirection);
+            if constexpr (Dip) {
+                const double prefactor = uniform ? laws.uniformDipolePrefactor
+                                                 : Dipole::pairPrefactor((*laws.moment)[i], (*laws.moment)[j]);
+                f += laws.dipole->forceAlignedFrom(rij, invR, prefactor, laws.momentDirection);
+            }
             if constexpr (Cont) {
                 if (!longRange || r2 < contactDistance * contactDistance) {
-                    const double r = std::sqrt(r2);
+                    if constexpr (!longRange) r = std::sqrt(r2);
+                    if constexpr (!Dip) invR = 1.0 / r;
                     const double overlap = contactDistance - r;
-                    const Vec3 normal = rij * (1.0 / r);
+                    const Vec3 normal = rij * invR;
+                    const auto contactForce = [&](const Contact::PairCoefficients& c)
+                                                  __attribute__((always_inline)) -> Vec3 {
+                        if constexpr (Rot) {
+                            // (R1) lever arms to the contact point, (R2) its
+                            // relative velocity, (R3) the torques.
+                            // Monodisperse: both lever arms are one.
+                            const double leverI = ai - 0.5 * overlap, leverJ = aj - 0.5 * overlap;
+                            const Vec3 spin = uniform ? Vec3(leverI * (w[i] + w[j]))
+                                                      : Vec3(leverI * w[i] + leverJ * w[j]);
+                            const Vec3 vContact = v[i] - v[j] - spin.cross(normal);
+                            const Contact::Parts parts = laws.contact->forceParts(
+                                c, normal, overlap, vContact, history[k], dt);
+                            const Vec3 moment = parts.tangential.cross(normal);
+                            const Vec3 torqueI = leverI * moment;
+                            torque[i] += torqueI;
+                            torque[j] += uniform ? torqueI : Vec3(leverJ * moment);
+                            return parts.normal + parts.tangential;
+                        } else {
+                            return laws.contact->force(c, normal, overlap, v[i] - v[j], history[k], dt);
+                        }
+                    };
                     double overlapRatio;
                     if (uniform) {
-                        f += laws.contact->force(uniform->contact, normal, overlap, v[i] - v[j],
-                                                 history[k], dt);
+                        f += contactForce(uniform->contact);
                         overlapRatio = overlap * uniform->inverseAllowedOverlap;
                     } else {
                         const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
-                        f += laws.contact->force(laws.contact->coefficients(ai, aj, meff), normal,
-                                                 overlap, v[i] - v[j], history[k], dt);
+                        f += contactForce(laws.contact->coefficients(ai, aj, meff));
                         const double dij = 4.0 * ai * aj / contactDistance; // harmonic mean diameter
                         overlapRatio = overlap / (laws.allowedOverlapFraction * dij);
                     }
