@@ -56,62 +56,128 @@ private:
 } // namespace
 
 namespace {
-// One pass over the particles: the translational half kick and, with
-// Rotation, the angular one (with or without drag each).
-template <bool Drag, bool Rotation, bool RotationalDrag>
-void kickAll(Particles& p, const LinearDrag& drag, double s)
+// One pass over the particles: the translational half kick of length s and,
+// with Rotation, the angular one (with or without drag each); with Drift
+// also the drift x += dt v of beginStep, while v is in a register; without
+// it (endStep) the stride test of stridesLookStable on the new velocities.
+// Returns whether some particle is suspect (strideSuspect; Drift: false).
+// The arrays are read through local pointers: stores through a Vec3 could
+// alias the vectors' own pointers, which the compiler would then reload
+// for every particle.
+template <bool Drag, bool Rotation, bool RotationalDrag, bool Drift>
+bool kickAll(Particles& p, const LinearDrag& drag, double s, double dt)
 {
+    const double dt2 = dt * dt;
+    bool suspect = false;
     RelaxationFactors translation(s), spin(s);
     KickWeight kick(s), spinKick(s);
     const Index n = p.size();
+    const unsigned char* const frozen = p.frozen.data();
+    const double* const mass = p.mass.data();
+    const double* const diameter = p.diameter.data();
+    const Vec3* const force = p.force.data();
+    [[maybe_unused]] const Vec3* const torque = p.torque.data();
+    Vec3* const x = p.position.data();
+    Vec3* const v = p.velocity.data();
+    [[maybe_unused]] Vec3* const w = p.angularVelocity.data();
     for (Index i = 0; i < n; ++i) {
-        if (p.frozen[i]) continue;
-        if constexpr (Drag) {
-            const double gamma = drag.coefficient[i] / p.mass[i];
-            translation.update(gamma * s);
-            const Vec3 source = gamma * drag.liquidVelocity[i] + p.force[i] / p.mass[i];
-            p.velocity[i] = translation.decay() * p.velocity[i] + translation.sourceWeight() * source;
-        } else {
-            p.velocity[i] += kick.over(p.mass[i]) * p.force[i];
-        }
-        if constexpr (Rotation) {
-            const double inertia = sphereMomentOfInertia(p.mass[i], p.diameter[i]);
-            if constexpr (RotationalDrag) {
-                spin.update(drag.rotationalCoefficient[i] / inertia * s); // (R6)
-                p.angularVelocity[i] = spin.decay() * p.angularVelocity[i]
-                                       + (spin.sourceWeight() / inertia) * p.torque[i];
+        if (!frozen[i]) {
+            if constexpr (Drag) {
+                const double gamma = drag.coefficient[i] / mass[i];
+                translation.update(gamma * s);
+                const Vec3 source = gamma * drag.liquidVelocity[i] + force[i] / mass[i];
+                v[i] = translation.decay() * v[i] + translation.sourceWeight() * source;
             } else {
-                p.angularVelocity[i] += spinKick.over(inertia) * p.torque[i];
+                v[i] += kick.over(mass[i]) * force[i];
+            }
+            if constexpr (Drift) x[i] += dt * v[i];
+            if constexpr (Rotation) {
+                const double inertia = sphereMomentOfInertia(mass[i], diameter[i]);
+                if constexpr (RotationalDrag) {
+                    spin.update(drag.rotationalCoefficient[i] / inertia * s); // (R6)
+                    w[i] = spin.decay() * w[i] + (spin.sourceWeight() / inertia) * torque[i];
+                } else {
+                    w[i] += spinKick.over(inertia) * torque[i];
+                }
             }
         }
+        if constexpr (!Drift) suspect |= strideSuspect(x[i], v[i], diameter[i], dt2);
     }
+    return suspect;
+}
+
+// Whether every particle has the mass and diameter of the first and none
+// is frozen: then a kick without drag weighs every force alike.
+bool uniformAndFree(const Particles& p)
+{
+    const Index n = p.size();
+    if (n == 0) return false;
+    const double m = p.mass.front(), d = p.diameter.front();
+    const double* const mass = p.mass.data();
+    const double* const diameter = p.diameter.data();
+    const unsigned char* const frozen = p.frozen.data();
+    unsigned differs = 0; // branch-free: no early exit
+    for (Index i = 0; i < n; ++i)
+        differs |= unsigned(mass[i] != m) | unsigned(diameter[i] != d) | unsigned(frozen[i]);
+    return differs == 0;
+}
+
+static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat component arrays");
+
+// kickAll without drag for uniformAndFree particles: one pass over the flat
+// arrays of components, the same arithmetic per component as kickAll (bit
+// for bit) but vectorised; endStep's stride test then in a pass of its own.
+template <bool Rotation, bool Drift>
+bool kickUniform(Particles& p, double s, double dt)
+{
+    const double m = p.mass.front(), d = p.diameter.front();
+    const double weight = s / m;
+    [[maybe_unused]] const double spinWeight = s / sphereMomentOfInertia(m, d);
+    const std::size_t components = 3 * static_cast<std::size_t>(p.size());
+    // Distinct arrays (__restrict): the compiler need not test for overlap.
+    const double* __restrict const f = p.force.front().data();
+    [[maybe_unused]] const double* __restrict const t = p.torque.front().data();
+    double* __restrict const v = p.velocity.front().data();
+    [[maybe_unused]] double* __restrict const w = p.angularVelocity.front().data();
+    [[maybe_unused]] double* __restrict const x = p.position.front().data();
+    for (std::size_t k = 0; k < components; ++k) {
+        v[k] += weight * f[k];
+        if constexpr (Rotation) w[k] += spinWeight * t[k];
+        if constexpr (Drift) x[k] += dt * v[k];
+    }
+    if constexpr (Drift) return false;
+    bool suspect = false;
+    for (Index i = 0; i < p.size(); ++i)
+        suspect |= strideSuspect(p.position[i], p.velocity[i], d, dt * dt);
+    return suspect;
+}
+
+template <bool Drift>
+bool kickAllFor(bool rotation, bool uniform, Particles& p, const LinearDrag& drag, double s, double dt)
+{
+    const bool withDrag = drag.active();
+    if (uniform && !withDrag && !drag.rotationalActive())
+        return rotation ? kickUniform<true, Drift>(p, s, dt) : kickUniform<false, Drift>(p, s, dt);
+    if (!rotation)
+        return withDrag ? kickAll<true, false, false, Drift>(p, drag, s, dt)
+                        : kickAll<false, false, false, Drift>(p, drag, s, dt);
+    if (drag.rotationalActive())
+        return withDrag ? kickAll<true, true, true, Drift>(p, drag, s, dt)
+                        : kickAll<false, true, true, Drift>(p, drag, s, dt);
+    return withDrag ? kickAll<true, true, false, Drift>(p, drag, s, dt)
+                    : kickAll<false, true, false, Drift>(p, drag, s, dt);
 }
 } // namespace
 
-void ExponentialVerlet::halfKick(Particles& p, const LinearDrag& drag, double s) const
-{
-    const bool withDrag = drag.active();
-    if (!rotation_)
-        withDrag ? kickAll<true, false, false>(p, drag, s) : kickAll<false, false, false>(p, drag, s);
-    else if (drag.rotationalActive())
-        withDrag ? kickAll<true, true, true>(p, drag, s) : kickAll<false, true, true>(p, drag, s);
-    else
-        withDrag ? kickAll<true, true, false>(p, drag, s) : kickAll<false, true, false>(p, drag, s);
-}
-
 void ExponentialVerlet::beginStep(Particles& p, const LinearDrag& drag, double dt)
 {
-    halfKick(p, drag, 0.5 * dt);
-    const Index n = p.size();
-    for (Index i = 0; i < n; ++i) {
-        if (p.frozen[i]) continue;
-        p.position[i] += dt * p.velocity[i];
-    }
+    uniformAndFree_ = uniformAndFree(p); // for both half kicks of the step
+    kickAllFor<true>(rotation_, uniformAndFree_, p, drag, 0.5 * dt, dt); // half kick, then drift
 }
 
 void ExponentialVerlet::endStep(Particles& p, const LinearDrag& drag, double dt)
 {
-    halfKick(p, drag, 0.5 * dt);
+    stridesLookStable_ = !kickAllFor<false>(rotation_, uniformAndFree_, p, drag, 0.5 * dt, dt);
 }
 
 } // namespace magDEM

@@ -28,9 +28,13 @@ public:
     void reset() override {}
     bool integratesRotation() const override { return true; }
     bool movesPositionsAtEnd() const override { return false; } // endStep kicks only
+    // Noted by endStep's kick, on the velocities it has just computed.
+    bool stridesLookStable(const Particles&, double) const override { return stridesLookStable_; }
 
 private:
-    void halfKick(Particles& p, const LinearDrag& drag, double halfStep) const;
+    bool stridesLookStable_ = true;
+    // Noted by beginStep: one mass and diameter, none frozen (the fast kick).
+    bool uniformAndFree_ = false;
 };
 
 // phi1(z) = (1 - exp(-z))/z, accurate also for z -> 0.

@@ -7,6 +7,17 @@
 
 namespace magDEM {
 
+bool Integrator::stridesLookStable(const Particles& p, double dt) const
+{
+    const Index n = p.size();
+    const double* const diameter = p.diameter.data();
+    const Vec3* const x = p.position.data();
+    const Vec3* const v = p.velocity.data();
+    bool suspect = false;
+    for (Index i = 0; i < n; ++i) suspect |= strideSuspect(x[i], v[i], diameter[i], dt * dt);
+    return !suspect;
+}
+
 std::vector<std::string> integratorNames() { return {"ABM3", "exponentialVerlet"}; }
 
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name)

@@ -10,11 +10,25 @@
 
 #include "magDEM/core/Particles.hpp"
 
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace magDEM {
+
+// Whether a particle's state at the end of a step looks unstable: a stride
+// |v| dt above half its diameter d (dt2 = dt^2), or a non-finite position
+// or velocity. Without root or division: a NaN fails both comparisons, an
+// infinite coordinate makes the sum of magnitudes exceed the largest double
+// (an overflowing finite sum is a false alarm, cleared by a closer look).
+inline bool strideSuspect(const Vec3& x, const Vec3& v, double d, double dt2)
+{
+    const double extent = std::abs(x.x()) + std::abs(x.y()) + std::abs(x.z());
+    return !(v.squaredNorm() * dt2 <= 0.25 * d * d)
+           | !(extent <= std::numeric_limits<double>::max());
+}
 
 // Linear drag felt by each particle: coefficient beta_i [kg/s] and the
 // liquid velocity u_i [m/s] it relaxes to. Empty vectors mean no drag.
@@ -41,6 +55,10 @@ public:
     virtual void reset() = 0;
     // Whether endStep changes positions (then the caller wraps them again).
     virtual bool movesPositionsAtEnd() const { return true; }
+    // After endStep: false if strideSuspect holds for some particle (the
+    // caller then looks for the culprit). Default: one pass over the
+    // particles; an integrator may instead note it during endStep.
+    virtual bool stridesLookStable(const Particles& p, double dt) const;
     // Whether the integrator can advance Particles::angularVelocity.
     virtual bool integratesRotation() const { return false; }
     // Rotation on: angular velocities follow Particles::torque (and the

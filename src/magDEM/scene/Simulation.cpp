@@ -451,18 +451,11 @@ void Simulation::checkStability() const
     // A stable trajectory moves no particle by more than half its diameter
     // in one step and keeps overlaps near the allowed one. The common case
     // (every stride |v| dt / d at most 1/2, every position finite) is told by
-    // one pass without root, division or dependence between particles; only
-    // otherwise is the worst particle looked for.
-    const Index n = particles_.size();
-    const double dt2 = timeStep_ * timeStep_;
-    bool suspect = false;
-    for (Index i = 0; i < n; ++i) {
-        const double d = particles_.diameter[i];
-        suspect |= !(particles_.velocity[i].squaredNorm() * dt2 <= 0.25 * d * d) // catches NaN
-                   | !particles_.position[i].allFinite();
-    }
-    if (suspect) checkStrides();
+    // the integrator (strideSuspect, noted during its last pass where it can);
+    // only otherwise is the worst particle looked for.
+    if (!integrator_->stridesLookStable(particles_, timeStep_)) checkStrides();
     if (maxOverlapRatio_ < 20.0) return;
+    const Index n = particles_.size();
     Index worst = 0;
     double worstOverlap = -1.0;
     for (Index i = 0; i < n; ++i)
