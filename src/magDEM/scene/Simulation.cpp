@@ -389,19 +389,46 @@ Vec3 Simulation::wallForceOn(Index i, Vec3& filterHistory, Vec3& torque) const
 
 void Simulation::addWallForces()
 {
-    // Most particles touch no wall: two height tests, and the spring of a
-    // filter-medium contact that just opened is released (written only if set).
+    // Only the candidates can touch a wall: two height tests each, and the
+    // spring of a filter-medium contact that just opened is released
+    // (written only if set).
+    if (neighbours_->rebuildCount() != wallCandidatesBuild_
+        || std::abs(settings_.domain.hi.z() - wallCandidatesSurface_) > 0.25 * neighbours_->skin())
+        collectWallCandidates();
     const Domain& box = settings_.domain;
     const bool filter = settings_.walls.filterMedium, surface = settings_.walls.liquidSurface;
-    const Index n = particles_.size();
-    for (Index i = 0; i < n; ++i) {
+    const double zlo = box.lo.z(), zhi = box.hi.z();
+    for (const Index i : wallCandidates_) {
         const double a = 0.5 * particles_.diameter[i];
         const double z = particles_.position[i].z();
-        if ((filter && z - box.lo.z() < a) || (surface && box.hi.z() - z < a))
+        if ((filter && z - zlo < a) || (surface && zhi - z < a))
             particles_.force[i] += wallForceOn(i, wallHistory_[i], particles_.torque[i]);
-        else if (wallHistory_[i] != Vec3::Zero())
+        else if (springSet(wallHistory_[i]))
             wallHistory_[i].setZero();
     }
+}
+
+void Simulation::collectWallCandidates()
+{
+    // Until the neighbour list's next build no particle moves more than
+    // skin / 2 (its rebuild criterion), and the candidates are collected
+    // again once the liquid surface has moved skin / 4: a particle farther
+    // than a + skin from both walls now touches neither before then. A
+    // particle whose wall spring is still set stays a candidate until it is
+    // released. (Skin 0: the list is rebuilt whenever a particle moves.)
+    const Domain& box = settings_.domain;
+    const bool filter = settings_.walls.filterMedium, surface = settings_.walls.liquidSurface;
+    const double zlo = box.lo.z(), zhi = box.hi.z();
+    const double margin = neighbours_->skin();
+    wallCandidates_.clear();
+    for (Index i = 0; i < particles_.size(); ++i) {
+        const double reach = 0.5 * particles_.diameter[i] + margin;
+        const double z = particles_.position[i].z();
+        if ((filter && z - zlo < reach) || (surface && zhi - z < reach) || springSet(wallHistory_[i]))
+            wallCandidates_.push_back(i);
+    }
+    wallCandidatesBuild_ = neighbours_->rebuildCount();
+    wallCandidatesSurface_ = zhi;
 }
 
 Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const

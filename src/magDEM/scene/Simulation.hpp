@@ -74,6 +74,7 @@ private:
     void computeForces();
     void addPairForces();
     void addWallForces();
+    void collectWallCandidates();
     // Filter medium and liquid surface on particle i; updates its history
     // and, with rotation, adds the wall's torque to `torque`.
     Vec3 wallForceOn(Index i, Vec3& filterHistory, Vec3& torque) const;
@@ -104,6 +105,9 @@ private:
     std::vector<Vec3> externalForce_;   // gravity + magnetic gradient, per particle
     std::vector<double> moment_;        // dipole moment magnitude [A m^2]
     std::vector<Vec3> wallHistory_;     // tangential spring at the filter medium
+    std::vector<Index> wallCandidates_; // the particles that may touch a wall (collectWallCandidates)
+    std::int64_t wallCandidatesBuild_ = -1; // neighbour-list build they were collected at
+    double wallCandidatesSurface_ = 0.0;    // liquid-surface height then [m]
     std::vector<Vec3> threadForce_;     // pair forces of threads 1, 2, ... (threads > 1)
     std::vector<Vec3> threadTorque_;    // their pair torques (threads > 1, rotation)
 
