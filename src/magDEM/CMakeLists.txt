@@ -8,3 +8,7 @@ find_package(OpenMP COMPONENTS CXX)
 if(OpenMP_CXX_FOUND)
   target_link_libraries(magDEM PRIVATE OpenMP::OpenMP_CXX)
 endif()
+# Nothing reads errno after a math call: without it a square root needs no
+# test for a negative argument and no library-call fallback (the pair
+# loop's contact law takes several per contact). Results are unchanged.
+target_compile_options(magDEM PRIVATE -fno-math-errno)
