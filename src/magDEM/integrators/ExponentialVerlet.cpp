@@ -1,6 +1,8 @@
 #include "magDEM/integrators/ExponentialVerlet.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace magDEM {
@@ -106,20 +108,29 @@ bool kickAll(Particles& p, const LinearDrag& drag, double s, double dt)
     return suspect;
 }
 
+// Whether every value has the bits of the first (XOR-OR over the 64-bit
+// words: a branch-free loop the compiler vectorises). Bitwise equal values
+// give bitwise equal kick weights.
+bool allBitwiseEqual(const std::vector<double>& values)
+{
+    std::uint64_t first, differs = 0;
+    std::memcpy(&first, values.data(), sizeof first);
+    for (const double value : values) {
+        std::uint64_t bits;
+        std::memcpy(&bits, &value, sizeof bits);
+        differs |= bits ^ first;
+    }
+    return differs == 0;
+}
+
 // Whether every particle has the mass and diameter of the first and none
 // is frozen: then a kick without drag weighs every force alike.
 bool uniformAndFree(const Particles& p)
 {
-    const Index n = p.size();
-    if (n == 0) return false;
-    const double m = p.mass.front(), d = p.diameter.front();
-    const double* const mass = p.mass.data();
-    const double* const diameter = p.diameter.data();
-    const unsigned char* const frozen = p.frozen.data();
-    unsigned differs = 0; // branch-free: no early exit
-    for (Index i = 0; i < n; ++i)
-        differs |= unsigned(mass[i] != m) | unsigned(diameter[i] != d) | unsigned(frozen[i]);
-    return differs == 0;
+    if (p.size() == 0) return false;
+    unsigned char anyFrozen = 0;
+    for (const unsigned char f : p.frozen) anyFrozen |= f;
+    return anyFrozen == 0 && allBitwiseEqual(p.mass) && allBitwiseEqual(p.diameter);
 }
 
 static_assert(sizeof(Vec3) == 3 * sizeof(double), "Vec3 arrays are read as flat component arrays");
