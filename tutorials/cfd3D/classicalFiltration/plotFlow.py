@@ -14,6 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+from plotFiltration import plot_column, save  # noqa: E402
 from postProcessingTables import read_table  # noqa: E402
 
 
@@ -22,31 +23,18 @@ def main():
     out = sys.argv[2] if len(sys.argv) > 2 else f"{case}/filtration.png"
     table = read_table(case, "cfd3D", "flow.dat")
     t = table["time_s"] * 1e3
-    v, V = table["superficialVelocity_m_per_s"], table["filtrateVolume_m3"]
-    zs, hc = table["liquidSurface_m"], table["cakeHeight_m"]
-    tau_path, tau_hyd = table["pathTortuosity"], table["hydraulicTortuosity"]
-    v_ruth = table["ruthVelocity_m_per_s"]
     fig, axes = plt.subplots(1, 4, figsize=(16, 3.8))
-    axes[0].plot(t, v, label="cfd3D, at the medium")
-    axes[0].plot(t, v_ruth, "--", label="Ruth law of the analysed cake")
+    axes[0].plot(t, table["superficialVelocity_m_per_s"], label="cfd3D, at the medium")
+    axes[0].plot(t, table["ruthVelocity_m_per_s"], "--", label="Ruth law of the analysed cake")
     axes[0].set_ylabel("superficial velocity [m/s]")
     axes[0].legend()
-    axes[1].plot(t, V * 1e12)
-    axes[1].set_ylabel("filtrate volume V [nl]")
-    axes[2].plot(t, hc * 1e6, label="cake height")
-    axes[2].plot(t, zs * 1e6, label="liquid surface")
-    axes[2].set_ylabel("height [µm]")
-    axes[2].legend()
-    axes[3].plot(t, tau_path, label="path rule (drag law)")
-    axes[3].plot(t, tau_hyd, label="hydraulic, resolved flow")
+    plot_column(axes[1], axes[2], t, table["filtrateVolume_m3"],
+                table["cakeHeight_m"], table["liquidSurface_m"])
+    axes[3].plot(t, table["pathTortuosity"], label="path rule (drag law)")
+    axes[3].plot(t, table["hydraulicTortuosity"], label="hydraulic, resolved flow")
     axes[3].set_ylabel("tortuosity")
     axes[3].legend()
-    for ax in axes:
-        ax.set_xlabel("time [ms]")
-        ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig(out, dpi=120)
-    print(f"wrote {out}")
+    save(fig, axes, out)
 
 
 if __name__ == "__main__":
