@@ -202,6 +202,7 @@ void readNumerics(const dictionary& parent, magDEM::SceneSettings& s)
     i.timeStep = checkedScalar(in, "timeStep", 0.0, 1.0, 0.0);
     i.timeStepFactor = checkedScalar(in, "timeStepFactor", 1e-6, 10.0, i.timeStepFactor);
     i.slowInterval = checkedLabel(in, "slowInterval", 1, 1000000, i.slowInterval);
+    i.gapStepFraction = checkedScalar(in, "gapStepFraction", 1e-3, 10.0, i.gapStepFraction);
     // threads of the pair loop: more than 1 only in a build with OpenMP
     const label maxThreads =
         magDEM::Simulation::threadsSupported() ? label(std::thread::hardware_concurrency()) : 1;
@@ -218,7 +219,7 @@ void checkRotationIntegrator(const dictionary& dict, const magDEM::SceneSettings
 {
     if (!s.rotation) return;
     const word integrator(s.integration.integrator);
-    if (!magDEM::makeIntegrator(integrator)->integratesRotation())
+    if (!magDEM::integratesRotation(integrator))
     {
         FatalIOErrorInFunction(dict)
             << "Entry 'rotation' of dictionary " << dict.name()
@@ -283,7 +284,7 @@ void checkEntries(const dictionary& dict)
             }
         },
         {"neighbourSearch", {"cutoffDiameters", "skinDiameters"}},
-        {"integration", {"integrator", "timeStep", "timeStepFactor", "slowInterval", "threads"}},
+        {"integration", {"integrator", "timeStep", "timeStepFactor", "slowInterval", "gapStepFraction", "threads"}},
         {"walls", {"filterMedium", "liquidSurface", "filterMediumSliding"}},
         {
             "particles",

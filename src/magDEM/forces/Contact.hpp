@@ -170,6 +170,49 @@ struct Contact {
                         dt, !noSlip);
     }
 
+    // The contact at rest, linearised for an implicit step of the overdamped
+    // integrator (doc/theory/integrators.md, O2): the elastic force (normal
+    // k_n lambda^1.5 n and the spring -k_t xi, Coulomb-limited) and the
+    // tangent stiffnesses and dampers that resist a further relative
+    // displacement. xi is rotated into the tangent plane of n (length kept)
+    // and, when the spring exceeds mu_stat F_n, mapped back onto mu_dyn F_n:
+    // the contact then slides and has no tangential stiffness or damper.
+    struct Linearised {
+        Vec3 force;                 // on i, N
+        double normalStiffness;     // dF_n/dlambda = 3/2 k_n lambda^0.5, N/m
+        double normalDamping;       // eta_n, N s/m
+        double tangentialStiffness; // k_t (sliding or frictionless: 0), N/m
+        double tangentialDamping;   // eta_t (sliding or frictionless: 0), N s/m
+    };
+    Linearised linearised(const PairCoefficients& c, const Vec3& n, double overlap, Vec3& xi,
+                          bool coulomb) const
+    {
+        const double sqrtL = std::sqrt(overlap);
+        const double quartL = std::sqrt(sqrtL);
+        const double fn = c.kn * overlap * sqrtL;
+        Linearised l{fn * n, 1.5 * c.kn * sqrtL, c.etaN * quartL, 0.0, 0.0};
+        if (frictionless_) {
+            xi.setZero();
+            return l;
+        }
+        const double xi2 = xi.squaredNorm();
+        xi -= xi.dot(n) * n;
+        const double projected2 = xi.squaredNorm();
+        if (projected2 > 0.0) xi *= std::sqrt(xi2 / projected2);
+        const double sK = hertzTangential_ ? sqrtL : 1.0;
+        Vec3 ft = -(c.ktStatic * sK) * xi;
+        const double limit = p_.muStatic * fn;
+        if (coulomb && ft.squaredNorm() > limit * limit) {
+            ft *= p_.muDynamic * fn / ft.norm();
+            xi = ft / (-c.ktDynamic * sK);
+        } else {
+            l.tangentialStiffness = c.ktStatic * sK;
+            l.tangentialDamping = c.etaT * (hertzTangential_ ? quartL : 1.0);
+        }
+        l.force += ft;
+        return l;
+    }
+
     // Elastic normal energy 2/5 k_n lambda^2.5, J.
     double normalEnergy(double overlap, double ai, double aj) const
     {

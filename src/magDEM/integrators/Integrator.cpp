@@ -18,15 +18,23 @@ bool Integrator::stridesLookStable(const Particles& p, double dt) const
     return !suspect;
 }
 
-std::vector<std::string> integratorNames() { return {"ABM3", "exponentialVerlet"}; }
+std::vector<std::string> integratorNames() { return {"ABM3", "exponentialVerlet", overdampedImplicit}; }
 
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name)
 {
     if (name == "ABM3") return std::make_unique<AdamsBashforthMoulton3>();
     if (name == "exponentialVerlet") return std::make_unique<ExponentialVerlet>();
+    if (isOverdamped(name))
+        throw std::invalid_argument(std::string(overdampedImplicit)
+                                    + " is the implicit step of Simulation, not an explicit integrator");
     std::string valid;
     for (const auto& n : integratorNames()) valid += " " + n;
     throw std::invalid_argument("unknown integrator '" + name + "'; valid:" + valid);
+}
+
+bool integratesRotation(const std::string& name)
+{
+    return !isOverdamped(name) && makeIntegrator(name)->integratesRotation();
 }
 
 } // namespace magDEM

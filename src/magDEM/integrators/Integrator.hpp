@@ -69,9 +69,18 @@ protected:
     bool rotation_ = false;
 };
 
-// Valid names: "ABM3", "exponentialVerlet". Throws std::invalid_argument
-// naming the valid ones for any other.
+// The inertia-free integrator: the overdamped beads take implicit steps on
+// the contact network, set by how far they move (Simulation, OverdampedStep.cpp;
+// doc/theory/integrators.md, O1-O6). Not an explicit Integrator.
+inline constexpr const char* overdampedImplicit = "overdampedImplicit";
+inline bool isOverdamped(const std::string& name) { return name == overdampedImplicit; }
+
+// Explicit integrators: "ABM3", "exponentialVerlet". Throws
+// std::invalid_argument naming the valid ones for any other.
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name);
+// Every valid integration/integrator: the explicit ones and overdampedImplicit.
 std::vector<std::string> integratorNames();
+// Whether the integrator advances angular velocities (valid names only).
+bool integratesRotation(const std::string& name);
 
 } // namespace magDEM

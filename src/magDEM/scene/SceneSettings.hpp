@@ -43,6 +43,10 @@ struct IntegrationSettings {
     double timeStep = 0.0;       // [s]; 0: from the mobility rule (S15)
     double timeStepFactor = 0.2; // K of (S15)
     int slowInterval = 100;      // steps between neighbour rebuilds / moment updates
+    // overdampedImplicit: the largest change of a near gap (a contact's
+    // overlap, or a gap below half the skin) in one step, in allowed
+    // overlaps of the smallest bead (doc/theory/integrators.md, O5)
+    double gapStepFraction = 0.25;
 };
 
 struct NeighbourSettings {

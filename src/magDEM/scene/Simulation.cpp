@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 
 #ifdef _OPENMP
@@ -64,10 +65,18 @@ SceneSettings resolvedSettings(const SceneSettings& settings, const Particles& p
     if (settings.threads < 1 || (settings.threads > 1 && !Simulation::threadsSupported()))
         throw std::invalid_argument("magDEM: threads = " + std::to_string(settings.threads)
                                     + " is not possible; use 1, or more with a build with OpenMP");
-    if (settings.rotation && !makeIntegrator(settings.integration.integrator)->integratesRotation())
+    if (settings.rotation && !integratesRotation(settings.integration.integrator))
         throw std::invalid_argument("magDEM: rotation is not integrated by integrator '"
                                     + settings.integration.integrator
                                     + "'; use integrator exponentialVerlet, or rotation off");
+    if (isOverdamped(settings.integration.integrator) && !settings.models.drag)
+        throw std::invalid_argument(std::string("magDEM: integrator ") + overdampedImplicit
+                                    + " moves beads by their drag, but the drag model is off;"
+                                      " add drag to the force models, or use exponentialVerlet");
+    if (isOverdamped(settings.integration.integrator) && !(settings.neighbours.skinDiameters > 0.0))
+        throw std::invalid_argument(std::string("magDEM: integrator ") + overdampedImplicit
+                                    + " bounds each step by the neighbour skin (O5), but"
+                                      " neighbourSearch/skinDiameters is 0; set it > 0 (e.g. 0.3)");
     SceneSettings resolved = settings;
     resolved.magnetisation.langevin.solidDensity = settings.solidDensity;
     resolved.contact.forceScale = resolveForceScale(resolved, particles.meanDiameter(), particles.size());
@@ -102,7 +111,8 @@ std::unique_ptr<UniformPair> uniformPairOf(const Particles& p, const Contact& co
 Simulation::Simulation(const SceneSettings& settings, Particles particles)
     : settings_(resolvedSettings(settings, particles)),
       particles_(std::move(particles)),
-      integrator_(makeIntegrator(settings.integration.integrator)),
+      integrator_(isOverdamped(settings.integration.integrator)
+                      ? nullptr : makeIntegrator(settings.integration.integrator)),
       magnetisationLaw_(makeMagnetisationLaw(settings_.magnetisationLaw, settings_.magnetisation)),
       vanDerWaals_(settings_.vanDerWaals),
       doubleLayer_(settings_.doubleLayer),
@@ -131,12 +141,21 @@ Simulation::Simulation(const SceneSettings& settings, Particles particles)
                 drag_.rotationalCoefficient[i] = stokes.rotationalCoefficient(particles_.diameter[i]);
         }
     }
-    integrator_->setRotation(settings_.rotation);
     updateMagnetisation();
-    stepBound_ = settings_.integration.timeStep > 0.0
-                     ? settings_.integration.timeStep
-                     : timeStepBounds(settings_, particles_).automatic();
-    timeStep_ = stepBound_;
+    overdamped_ = !integrator_;
+    if (overdamped_) {
+        // (O5): no bound but the user's; the first step is the mobility rule's (T1)
+        stepBound_ = settings_.integration.timeStep > 0.0 ? settings_.integration.timeStep
+                                                          : std::numeric_limits<double>::infinity();
+        proposedStep_ = std::min(stepBound_, timeStepBounds(settings_, particles_).relaxation);
+        timeStep_ = proposedStep_;
+    } else {
+        integrator_->setRotation(settings_.rotation);
+        stepBound_ = settings_.integration.timeStep > 0.0
+                         ? settings_.integration.timeStep
+                         : timeStepBounds(settings_, particles_).automatic();
+        timeStep_ = stepBound_;
+    }
     wrapPositions(); // the pair loop expects positions in the primary box
     refreshSlowCadence();
     computeForces();
@@ -209,7 +228,7 @@ void Simulation::refreshSlowCadence()
     const auto order = spatialSortOrder(particles_, settings_.domain,
                                         neighbours_->listRadius());
     particles_.permute(order);
-    integrator_->permute(order);
+    if (integrator_) integrator_->permute(order);
     permuteValues(externalForce_, order);
     permuteValues(moment_, order);
     permuteValues(wallHistory_, order);
@@ -221,6 +240,10 @@ void Simulation::refreshSlowCadence()
 
 void Simulation::step()
 {
+    if (overdamped_) {
+        overdampedStep(std::min(proposedStep_, stepBound_));
+        return;
+    }
     const double dt = timeStep_;
     integrator_->beginStep(particles_, drag_, dt);
     settings_.domain.hi.z() += surfaceVelocity_ * dt;
@@ -253,6 +276,12 @@ void Simulation::wrapPositions()
 void Simulation::advance(double duration)
 {
     if (duration <= 0.0) return;
+    if (overdamped_) { // steps of their own length (O5), the last one ending on the duration
+        const double start = time_;
+        for (double remaining = duration; remaining > 0.0;) remaining -= overdampedStep(remaining);
+        time_ = start + duration;
+        return;
+    }
     // (T5): n equal steps of duration/n <= the step bound; the clock then
     // ends on start + duration, as the caller's.
     const long n = std::max(1L, static_cast<long>(std::ceil(duration / stepBound_ * (1.0 - 1e-12))));
@@ -267,7 +296,7 @@ void Simulation::useTimeStep(double dt)
     if (dt == timeStep_) return;
     // A multistep history holds derivatives at the old spacing: it starts
     // again unless the change is round-off.
-    if (std::abs(dt - timeStep_) > 1e-12 * timeStep_) integrator_->reset();
+    if (integrator_ && std::abs(dt - timeStep_) > 1e-12 * timeStep_) integrator_->reset();
     timeStep_ = dt;
 }
 
@@ -277,16 +306,16 @@ void Simulation::computeForces()
     std::copy(externalForce_.begin(), externalForce_.end(), particles_.force.begin());
     if (settings_.rotation) std::fill(particles_.torque.begin(), particles_.torque.end(), Vec3::Zero());
     maxOverlapRatio_ = 0.0;
-    if (anyPairForce(settings_.models)) addPairForces();
+    if (anyPairForce(settings_.models)) addPairForces(settings_.models.contact);
     if (settings_.models.contact) addWallForces();
     largestOverlapRatio_ = std::max(largestOverlapRatio_, maxOverlapRatio_);
 }
 
-void Simulation::addPairForces()
+void Simulation::addPairForces(bool withContact)
 {
     const auto& m = settings_.models;
     const unsigned mask = (m.vanDerWaals ? 1u : 0u) | (m.doubleLayer ? 2u : 0u)
-                          | (m.dipole ? 4u : 0u) | (m.contact ? 8u : 0u)
+                          | (m.dipole ? 4u : 0u) | (withContact ? 8u : 0u)
                           | (settings_.rotation ? 16u : 0u);
     const double uniformDipolePrefactor =
         uniformPair_ ? Dipole::pairPrefactor(moment_.front(), moment_.front()) : 0.0;
@@ -484,7 +513,7 @@ void Simulation::checkStability() const
     // (every stride |v| dt / d at most 1/2, every position finite) is told by
     // the integrator (strideSuspect, noted during its last pass where it can);
     // only otherwise is the worst particle looked for.
-    if (!integrator_->stridesLookStable(particles_, timeStep_)) checkStrides();
+    if (!integrator_ || !integrator_->stridesLookStable(particles_, timeStep_)) checkStrides();
     if (maxOverlapRatio_ < 20.0) return;
     const Index n = particles_.size();
     Index worst = 0;
@@ -546,7 +575,10 @@ std::string Simulation::instabilityRemedies(const std::string& largestModel) con
     const auto& integration = settings_.integration;
     std::ostringstream r;
     r << " Remedies: ";
-    if (integration.timeStep > 0.0) {
+    if (overdamped_) {
+        r << "lower integration/gapStepFraction (now " << integration.gapStepFraction
+          << ", last step " << timeStep_ << " s), or use integrator exponentialVerlet (inertial)";
+    } else if (integration.timeStep > 0.0) {
         const TimeStepBounds bounds = timeStepBounds(settings_, particles_);
         r << "integration/timeStep " << integration.timeStep << " s is set by hand; set it to 0"
           << " for the automatic step (" << bounds.automatic() << " s here, limited by "
@@ -555,7 +587,7 @@ std::string Simulation::instabilityRemedies(const std::string& largestModel) con
         r << "lower integration/timeStepFactor (now " << integration.timeStepFactor
           << ", step " << timeStep_ << " s)";
     }
-    if (integration.integrator != "exponentialVerlet")
+    if (integration.integrator == "ABM3")
         r << "; use integrator exponentialVerlet (drag integrated exactly)";
     if (largestModel == "contact" || largestModel == "walls") {
         const auto& c = settings_.contact;

@@ -9,6 +9,7 @@
 #include "magDEM/forces/DoubleLayer.hpp"
 #include "magDEM/forces/VanDerWaals.hpp"
 #include "magDEM/integrators/Integrator.hpp"
+#include "magDEM/integrators/OverdampedSolver.hpp"
 #include "magDEM/magnetisation/MagnetisationFactory.hpp"
 #include "magDEM/neighbour/NeighbourList.hpp"
 #include "magDEM/scene/SceneSettings.hpp"
@@ -34,7 +35,8 @@ public:
     Simulation(const SceneSettings& settings, Particles particles);
     ~Simulation();
 
-    // One step of timeStep().
+    // One step of timeStep() (overdampedImplicit: one accepted step of at
+    // most the length its step control proposes, O5).
     void step();
     // Advance by `duration` in n equal steps, the fewest no longer than
     // stepBound(); time() then ends on the start plus `duration`.
@@ -59,8 +61,12 @@ public:
     const NeighbourList& neighbourList() const { return *neighbours_; }
     double time() const { return time_; }
     long stepCount() const { return steps_; }
-    double timeStep() const { return timeStep_; }   // the step in use [s]
+    double timeStep() const { return timeStep_; }   // the step in use (overdampedImplicit: the last) [s]
     double stepBound() const { return stepBound_; } // timeStep, or the automatic (T4) [s]
+    // overdampedImplicit: steps taken again shorter (O5), and the solver's
+    // iterations over every accepted step
+    long rejectedSteps() const { return rejectedSteps_; }
+    long solverIterations() const { return solverIterations_; }
     // Largest overlap / allowed overlap of any contact (pairs and the filter
     // medium) over every step so far.
     double largestOverlapRatio() const { return largestOverlapRatio_; }
@@ -79,7 +85,7 @@ public:
 
 private:
     void computeForces();
-    void addPairForces();
+    void addPairForces(bool withContact); // the active pair laws, contact if withContact
     void addWallForces();
     void collectWallCandidates();
     // Filter medium and liquid surface on particle i; updates its history
@@ -92,6 +98,13 @@ private:
     void checkStrides() const; // reports a non-finite position or velocity, or a stride > d/2
     [[noreturn]] void reportInstability(Index i, const std::string& what) const;
     void useTimeStep(double dt);
+    // overdampedImplicit (OverdampedStep.cpp): one accepted step of at most
+    // `longest`; returns its length.
+    double overdampedStep(double longest);
+    void computeExplicitForces();   // every force but contact, into Particles::force
+    void collectContactNetwork();   // contacts and near pairs at the start of the step
+    double stepControlRatio(double dt) const; // (O5): <= 1 accepts the trial displacements
+    void acceptOverdampedStep(double dt);
     std::string instabilityRemedies(const std::string& largestModel) const;
 
     SceneSettings settings_;
@@ -129,6 +142,21 @@ private:
     long steps_ = 0;
     double maxOverlapRatio_ = 0.0; // largest overlap / allowed overlap of the last evaluation
     double largestOverlapRatio_ = 0.0; // ... of every evaluation so far
+
+    // overdampedImplicit
+    struct NearPair {
+        Index i, j;  // j = NetworkContact::wall: the filter medium (i.e. -1) or the surface (-2)
+        Vec3 rij;    // x_i - x_j at the start, minimum image (walls: unused)
+        double gap;  // surface gap at the start, m
+    };
+    bool overdamped_ = false;
+    OverdampedSolver overdampedSolver_;
+    std::vector<NetworkContact> network_;
+    std::vector<NearPair> nearPairs_;
+    std::vector<Vec3> rightHandSide_, displacement_;
+    double proposedStep_ = 0.0;
+    long rejectedSteps_ = 0;
+    long solverIterations_ = 0;
 };
 
 } // namespace magDEM
