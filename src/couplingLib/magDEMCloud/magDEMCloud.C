@@ -154,7 +154,14 @@ void Foam::magDEMCloud::report() const
     const auto& sim = *simulation_;
     Info<< "magDEM: t = " << sim.time() << " s, steps " << sim.stepCount()
         << ", pairs " << sim.neighbourList().pairCount()
-        << ", rebuilds " << sim.neighbourList().rebuildCount() << nl
+        << ", rebuilds " << sim.neighbourList().rebuildCount() << nl;
+    if (magDEM::isOverdamped(sim.settings().integration.integrator))
+    {
+        Info<< "magDEM: last step " << sim.timeStep() << " s, steps taken again shorter "
+            << sim.rejectedSteps() << ", solver iterations per step "
+            << double(sim.solverIterations())/max(sim.stepCount(), 1L) << nl;
+    }
+    Info
         << "magDEM: largest overlap so far " << sim.largestOverlapRatio()
         << " allowed overlaps ("
         << 100*sim.largestOverlapRatio()*sim.settings().contact.allowedOverlapFraction

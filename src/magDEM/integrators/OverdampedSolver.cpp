@@ -1,23 +1,20 @@
 #include "magDEM/integrators/OverdampedSolver.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace magDEM {
 
 namespace {
-// M_c r of (O2) with a = k_N + eta_N/dt, b = k_T + eta_T/dt.
-Vec3 contactBlockTimes(const NetworkContact& c, double dt, const Vec3& r)
+// M_c r of (O2): along n the normal coefficient, across it the tangential.
+Vec3 blockTimes(const Vec3& n, double along, double across, const Vec3& r)
 {
-    const double along = c.normalStiffness + c.normalDamping / dt;
-    const double across = c.tangentialStiffness + c.tangentialDamping / dt;
-    return across * r + ((along - across) * c.normal.dot(r)) * c.normal;
+    return across * r + ((along - across) * n.dot(r)) * n;
 }
 
-Eigen::Matrix3d contactBlock(const NetworkContact& c, double dt)
+Eigen::Matrix3d block(const Vec3& n, double along, double across)
 {
-    const double along = c.normalStiffness + c.normalDamping / dt;
-    const double across = c.tangentialStiffness + c.tangentialDamping / dt;
-    return across * Eigen::Matrix3d::Identity() + (along - across) * c.normal * c.normal.transpose();
+    return across * Eigen::Matrix3d::Identity() + (along - across) * n * n.transpose();
 }
 
 double dot(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
@@ -28,92 +25,118 @@ double dot(const std::vector<Vec3>& a, const std::vector<Vec3>& b)
 }
 } // namespace
 
+void OverdampedSolver::collectCouplings(const std::vector<unsigned char>& frozen, const std::vector<Vec3>& b,
+                                        const std::vector<NetworkContact>& contacts,
+                                        const std::vector<double>& beta, double dt)
+{
+    const Index n = static_cast<Index>(b.size());
+    local_.assign(n, -1);
+    bead_.clear();
+    const auto enter = [&](Index i) {
+        if (frozen[i] || local_[i] >= 0) return;
+        local_[i] = static_cast<Index>(bead_.size());
+        bead_.push_back(i);
+    };
+    for (const NetworkContact& c : contacts) {
+        enter(c.i);
+        if (c.j != NetworkContact::wall) enter(c.j);
+    }
+    const std::size_t m = bead_.size();
+    diagonal_.resize(m);
+    rhs_.resize(m);
+    std::vector<Eigen::Matrix3d> diagonalBlock(m);
+    for (std::size_t k = 0; k < m; ++k) {
+        diagonal_[k] = beta[bead_[k]] / dt;
+        diagonalBlock[k] = diagonal_[k] * Eigen::Matrix3d::Identity();
+        rhs_[k] = b[bead_[k]];
+    }
+    couplings_.clear();
+    for (const NetworkContact& c : contacts) {
+        const double along = c.normalStiffness + c.normalDamping / dt;
+        const double across = c.tangentialStiffness + c.tangentialDamping / dt;
+        Index i = local_[c.i], j = c.j == NetworkContact::wall ? -1 : local_[c.j];
+        Vec3 normal = c.normal;
+        Vec3 prescribed = c.j == NetworkContact::wall ? Vec3(dt * c.wallVelocity) : Vec3::Zero();
+        if (i < 0) { // i frozen: the contact holds j against a fixed bead
+            std::swap(i, j);
+            normal = -normal;
+        }
+        if (i < 0) continue; // both frozen
+        const Eigen::Matrix3d m3 = block(normal, along, across);
+        diagonalBlock[i] += m3;
+        if (j >= 0) diagonalBlock[j] += m3;
+        else rhs_[i] += m3 * prescribed; // a wall's (or a frozen bead's) prescribed displacement
+        couplings_.push_back({i, j, normal, along, across});
+    }
+    blockInverse_.resize(m);
+    for (std::size_t k = 0; k < m; ++k) blockInverse_[k] = diagonalBlock[k].inverse();
+}
+
 void OverdampedSolver::multiply(const std::vector<Vec3>& x, std::vector<Vec3>& y) const
 {
-    const auto& beta = *beta_;
-    for (std::size_t k = 0; k < x.size(); ++k) y[k] = (beta[k] / dt_) * x[k];
-    for (const NetworkContact& c : *contacts_) {
-        if (c.j == NetworkContact::wall) {
-            y[c.i] += contactBlockTimes(c, dt_, x[c.i]);
+    for (std::size_t k = 0; k < x.size(); ++k) y[k] = diagonal_[k] * x[k];
+    for (const Coupling& c : couplings_) {
+        if (c.j < 0) {
+            y[c.i] += blockTimes(c.normal, c.along, c.across, x[c.i]);
         } else {
-            const Vec3 f = contactBlockTimes(c, dt_, x[c.i] - x[c.j]);
+            const Vec3 f = blockTimes(c.normal, c.along, c.across, x[c.i] - x[c.j]);
             y[c.i] += f;
             y[c.j] -= f;
         }
     }
-    const auto& frozen = *frozen_;
-    for (std::size_t k = 0; k < x.size(); ++k)
-        if (frozen[k]) y[k].setZero();
 }
 
-void OverdampedSolver::precondition(const std::vector<Vec3>& r, std::vector<Vec3>& z) const
+bool OverdampedSolver::conjugateGradients(std::vector<Vec3>& x)
 {
-    for (std::size_t k = 0; k < r.size(); ++k) z[k] = blockInverse_[k] * r[k];
+    const std::size_t m = x.size();
+    const double rhs2 = dot(rhs_, rhs_);
+    iterations_ = 0;
+    if (rhs2 == 0.0) {
+        for (Vec3& v : x) v.setZero();
+        return true;
+    }
+    const double goal2 = tolerance * tolerance * rhs2;
+    r_.resize(m);
+    z_.resize(m);
+    q_.resize(m);
+    multiply(x, q_);
+    for (std::size_t k = 0; k < m; ++k) r_[k] = rhs_[k] - q_[k];
+    for (std::size_t k = 0; k < m; ++k) z_[k] = blockInverse_[k] * r_[k];
+    p_ = z_;
+    double rz = dot(r_, z_);
+    const int maxIterations = static_cast<int>(std::max<std::size_t>(200, 3 * m));
+    for (; iterations_ < maxIterations; ++iterations_) {
+        const double r2 = dot(r_, r_);
+        if (!std::isfinite(r2)) return false;
+        if (r2 <= goal2) return true;
+        multiply(p_, q_);
+        const double alpha = rz / dot(p_, q_);
+        double rzNext = 0.0;
+        for (std::size_t k = 0; k < m; ++k) {
+            x[k] += alpha * p_[k];
+            r_[k] -= alpha * q_[k];
+            z_[k] = blockInverse_[k] * r_[k];
+            rzNext += r_[k].dot(z_[k]);
+        }
+        const double ratio = rzNext / rz;
+        rz = rzNext;
+        for (std::size_t k = 0; k < m; ++k) p_[k] = z_[k] + ratio * p_[k];
+    }
+    return dot(r_, r_) <= goal2;
 }
 
 bool OverdampedSolver::solve(const std::vector<double>& beta, const std::vector<unsigned char>& frozen,
                              const std::vector<Vec3>& b, const std::vector<NetworkContact>& contacts,
                              double dt, std::vector<Vec3>& dx)
 {
-    beta_ = &beta;
-    frozen_ = &frozen;
-    contacts_ = &contacts;
-    dt_ = dt;
-    const std::size_t n = b.size();
-    rhs_ = b;
-    std::vector<Eigen::Matrix3d> block(n);
-    for (std::size_t k = 0; k < n; ++k) block[k] = (beta[k] / dt) * Eigen::Matrix3d::Identity();
-    for (const NetworkContact& c : contacts) {
-        const Eigen::Matrix3d m = contactBlock(c, dt);
-        block[c.i] += m;
-        if (c.j == NetworkContact::wall)
-            rhs_[c.i] += m * (dt * c.wallVelocity); // the wall's prescribed displacement
-        else
-            block[c.j] += m;
-    }
-    blockInverse_.resize(n);
-    for (std::size_t k = 0; k < n; ++k)
-        blockInverse_[k] = frozen[k] ? Eigen::Matrix3d::Zero() : Eigen::Matrix3d(block[k].inverse());
-    for (std::size_t k = 0; k < n; ++k) {
-        if (frozen[k]) {
-            dx[k].setZero();
-            rhs_[k].setZero();
-        }
-    }
-    r_.resize(n);
-    z_.resize(n);
-    p_.resize(n);
-    q_.resize(n);
-    multiply(dx, q_);
-    for (std::size_t k = 0; k < n; ++k) r_[k] = rhs_[k] - q_[k];
-    const double rhs2 = dot(rhs_, rhs_);
-    if (rhs2 == 0.0) { // nothing moves
-        for (Vec3& d : dx) d.setZero();
-        iterations_ = 0;
-        return true;
-    }
-    const double goal2 = tolerance * tolerance * rhs2;
-    precondition(r_, z_);
-    p_ = z_;
-    double rz = dot(r_, z_);
-    const int maxIterations = static_cast<int>(std::max<std::size_t>(200, 3 * n));
-    for (iterations_ = 0; iterations_ < maxIterations; ++iterations_) {
-        const double r2 = dot(r_, r_);
-        if (!std::isfinite(r2)) return false;
-        if (r2 <= goal2) return true;
-        multiply(p_, q_);
-        const double alpha = rz / dot(p_, q_);
-        for (std::size_t k = 0; k < n; ++k) {
-            dx[k] += alpha * p_[k];
-            r_[k] -= alpha * q_[k];
-        }
-        precondition(r_, z_);
-        const double rzNext = dot(r_, z_);
-        const double ratio = rzNext / rz;
-        rz = rzNext;
-        for (std::size_t k = 0; k < n; ++k) p_[k] = z_[k] + ratio * p_[k];
-    }
-    return dot(r_, r_) <= goal2;
+    collectCouplings(frozen, b, contacts, beta, dt);
+    for (std::size_t i = 0; i < b.size(); ++i) // free beads: exact; frozen: at rest
+        if (local_[i] < 0) dx[i] = frozen[i] ? Vec3::Zero() : Vec3((dt / beta[i]) * b[i]);
+    x_.resize(bead_.size());
+    for (std::size_t k = 0; k < bead_.size(); ++k) x_[k] = dx[bead_[k]];
+    const bool converged = conjugateGradients(x_);
+    for (std::size_t k = 0; k < bead_.size(); ++k) dx[bead_[k]] = x_[k];
+    return converged;
 }
 
 } // namespace magDEM

@@ -46,26 +46,35 @@ struct NetworkContact {
 class OverdampedSolver {
 public:
     // Solves (O2) for dx (its value on entry is the first guess); frozen
-    // beads keep dx = 0. Returns false if the iteration did not reach the
+    // beads keep dx = 0 and act on their contacts as walls at rest. Beads
+    // without contact take dx = dt b/beta directly; the iteration runs over
+    // the beads of the network only. Returns false if it did not reach the
     // relative residual `tolerance` (or met a non-finite value).
     bool solve(const std::vector<double>& beta, const std::vector<unsigned char>& frozen,
                const std::vector<Vec3>& b, const std::vector<NetworkContact>& contacts,
                double dt, std::vector<Vec3>& dx);
     int iterations() const { return iterations_; } // of the last solve
-    static constexpr double tolerance = 1e-10;
+    static constexpr double tolerance = 1e-9;
 
 private:
-    // y = A x of (O2), the walls' prescribed motion left out
-    void multiply(const std::vector<Vec3>& x, std::vector<Vec3>& y) const;
-    void precondition(const std::vector<Vec3>& r, std::vector<Vec3>& z) const;
+    // A contact between network beads (local indices; j = wall: a wall or a frozen bead).
+    struct Coupling {
+        Index i, j;
+        Vec3 normal;
+        double along, across; // k_N + eta_N/dt, k_T + eta_T/dt
+    };
+    void collectCouplings(const std::vector<unsigned char>& frozen, const std::vector<Vec3>& b,
+                          const std::vector<NetworkContact>& contacts, const std::vector<double>& beta,
+                          double dt);
+    void multiply(const std::vector<Vec3>& x, std::vector<Vec3>& y) const; // y = A x on the network
+    bool conjugateGradients(std::vector<Vec3>& x);
 
-    // of the current solve
-    const std::vector<double>* beta_ = nullptr;
-    const std::vector<unsigned char>* frozen_ = nullptr;
-    const std::vector<NetworkContact>* contacts_ = nullptr;
-    double dt_ = 0.0;
+    std::vector<Index> local_;     // bead -> network index (-1: free or frozen)
+    std::vector<Index> bead_;      // network index -> bead
+    std::vector<Coupling> couplings_;
+    std::vector<double> diagonal_; // beta/dt of each network bead
     std::vector<Eigen::Matrix3d> blockInverse_;
-    std::vector<Vec3> rhs_, r_, z_, p_, q_;
+    std::vector<Vec3> rhs_, x_, r_, z_, p_, q_;
     int iterations_ = 0;
 };
 
