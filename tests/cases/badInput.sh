@@ -26,6 +26,25 @@ expectFailure log.rotation magFiltFoam
 check "rotation with ABM3 names both entries" logHas log.rotation "Entry 'rotation' of dictionary .*contactProps is on, but entry 'integrator' of .*integration is ABM3"
 
 cp props.orig $props
+setEntry $props contactProps/rotation on
+setEntry $props integration/integrator overdampedImplicit
+expectFailure log.rotationOverdamped magFiltFoam
+check "rotation with overdampedImplicit names both entries" logHas log.rotationOverdamped \
+    "Entry 'rotation' of dictionary .*contactProps is on, but entry 'integrator' of .*integration is overdampedImplicit"
+
+cp props.orig $props
+setEntry $props integration/integrator overdampedImplicit
+setEntry $props forceModels "(gravity contact)"
+expectFailure log.overdampedNoDrag magFiltFoam
+check "overdampedImplicit without drag is refused with the remedy" logHas log.overdampedNoDrag \
+    "integrator overdampedImplicit moves beads by their drag, but the drag model is off; add drag"
+
+cp props.orig $props
+setEntry $props integration/gapStepFraction 0
+expectFailure log.gapStep magFiltFoam
+check "gapStepFraction range error" logHas log.gapStep "Entry 'gapStepFraction' of dictionary .*integration.? is 0; expected a value in \[0.001, 10\]"
+
+cp props.orig $props
 setEntry $props integration/threads 0
 expectFailure log.threads magFiltFoam
 check "threads range error" logHas log.threads "Entry 'threads' of dictionary .*integration.? is 0; expected a value in \[1, "
