@@ -41,6 +41,7 @@ import numpy as np
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "..", "tutorials", "tools"))
+from ensembleStats import t_quantile  # noqa: E402
 from postProcessingTables import read_table  # noqa: E402
 
 REFERENCE = "exponentialVerlet"
@@ -64,7 +65,8 @@ LEGEND = (f"Errors against `{REFERENCE}`, seed 1, of the same scene and B: h_c(t
           "RMS difference over the common time range in % of the reference's final value; "
           "duration, r_c and the agglomerate sizes relative difference; ε and τ signed "
           "difference. The sd rows: sample standard deviation over the seeds, normalised the "
-          "same way.")
+          "same way. The ensemble rows (both methods with two seeds or more): the difference "
+          "of the seeds' means ± the half-width of its 95 % confidence interval (Welch).")
 
 
 def note(text):
@@ -183,6 +185,28 @@ def scatter(seeds, ref):
     return cells
 
 
+def mean_difference(seeds, references):
+    """{scalar: (difference of the means, 95 % half-width)}, Welch's interval."""
+    cells = {}
+    for key, _, relative in SCALARS:
+        a = np.array([s[key] for s in seeds])
+        b = np.array([r[key] for r in references])
+        va, vb = a.var(ddof=1) / a.size, b.var(ddof=1) / b.size
+        dof = (va + vb) ** 2 / (va ** 2 / (a.size - 1) + vb ** 2 / (b.size - 1)) if va + vb else 1
+        half = t_quantile(0.975, dof) * np.sqrt(va + vb)
+        scale = abs(b.mean()) if relative else 1.0
+        cells[key] = ((a.mean() - b.mean()) / scale, half / scale)
+    return cells
+
+
+def ensemble_row(method, n, n_ref, cells):
+    row = [f"mean difference, `{method}` ({n} seeds) − `{REFERENCE}` ({n_ref})", "–", "–"]
+    row += ["–" for _ in CURVES]
+    row += [f"{number(d, relative, True)} ± {number(h, relative, False)}"
+            for (key, _, relative) in SCALARS for d, h in [cells[key]]]
+    return "| " + " | ".join(row) + " |"
+
+
 def number(x, relative, signed):
     """x with two significant digits (all digits from 100 on), in % if relative;
     '–' for nan, '0' for zero."""
@@ -256,6 +280,12 @@ def section(scene, b, methods):
     lines += [table_row(f"`{m}`", "1", cells, True) for m, cells in compared]
     lines += [table_row(f"sd over {n} seeds (`{m}`)", str(n), cells, False)
               for m, n, cells in scatters]
+    references = list(methods[REFERENCE].values())
+    if len(references) >= 2:
+        lines += [ensemble_row(m, len(runs), len(references),
+                               mean_difference(list(runs.values()), references))
+                  for m, runs in sorted(methods.items(), key=lambda item: method_key(item[0]))
+                  if m != REFERENCE and len(runs) >= 2]
     return lines + [""] + check_lines(compared, [cells for _, _, cells in scatters])
 
 
