@@ -130,6 +130,7 @@ def run_summary(run, time=None):
         "filterArea_m2": area,
         "params": entries(os.path.join(run, "constant", "magDEMProperties")),
         "cakeSeries": (cake["time_s"], cake["cakeHeight_m"]),
+        "filtrateSeries": (flow["time_s"], flow["filtrateVolume_m3"]),
     })
     summary[FLAG] = summary["cakeOnset_s"] < 0.9 * summary["filtrationTime_s"]
     return summary
@@ -162,13 +163,18 @@ def sweep(runs_dir, time=None):
     return sorted(fields, key=lambda f: f["row"]["B_T"])
 
 
+def forms_cake(field):
+    """Whether a cake forms during filtration in at least half of the seeds."""
+    return field["row"][f"{FLAG}_fraction"] >= 0.5
+
+
 def add_critical_fields(fields, gradient):
     """phi_m and both B_crit (module docstring) in every row; returns the
     clean-medium velocity."""
     p = fields[0]["params"]
     clean_speed = p["pressureDifference"] / (p["viscosity"] * p["mediumResistance"])
     b_crit = critical_field(p, clean_speed, gradient)
-    held = [f["row"]["B_T"] for f in fields if f["row"][f"{FLAG}_fraction"] < 0.5]
+    held = [f["row"]["B_T"] for f in fields if not forms_cake(f)]
     for f in fields:
         row = f["row"]
         row["phi_m"] = 1.0 if not math.isfinite(b_crit) else \
@@ -184,47 +190,71 @@ def columns():
             + ["filterArea_m2", "phi_m", "Bcrit_simulation_T", "Bcrit_forceBalance_T"])
 
 
+def csv_line(row):
+    """The values of columns() of a row, as a line of summary.csv."""
+    return ",".join(f"{float(row[c]):.8g}" for c in columns())
+
+
 def write_summary(path, fields):
-    names = columns()
     with open(path, "w") as f:
-        f.write(",".join(names) + "\n")
+        f.write(",".join(columns()) + "\n")
         for field in fields:
-            f.write(",".join(f"{float(field['row'][c]):.8g}" for c in names) + "\n")
+            f.write(csv_line(field["row"]) + "\n")
+
+
+def save_figure(fig, path):
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+
+
+def plot_seed_curves(ax, field, series, scale, **style):
+    """One curve per seed of a flux density: the runs' series (time, value),
+    time in ms and the value times scale; only the first curve is labelled."""
+    for run in field["runs"]:
+        t, value = run[series]
+        ax.plot(t * 1e3, value * scale, alpha=0.6, **style)
+        style.pop("label", None)
 
 
 def plot_cake_heights(fields):
     fig, ax = plt.subplots(figsize=(6, 4))
     for k, field in enumerate(fields):
-        for s, run in enumerate(field["runs"]):
-            t, h = run["cakeSeries"]
-            ax.plot(t * 1e3, h * 1e6, color=f"C{k % 10}", alpha=0.6,
-                    label=f"B = {field['row']['B_T']:g} T" if s == 0 else None)
+        plot_seed_curves(ax, field, "cakeSeries", 1e6, color=f"C{k % 10}",
+                         label=f"B = {field['row']['B_T']:g} T")
     ax.set_xlabel("time [ms]")
     ax.set_ylabel("cake height [µm]")
     ax.legend()
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig("cakeHeight.png", dpi=120)
+    save_figure(fig, "cakeHeight.png")
+
+
+def plot_against_field(ax, fields, key, **style):
+    """Mean and 95 % interval (none where it is not known) of a quantity against B."""
+    B = [f["row"]["B_T"] for f in fields]
+    mean = [f["row"][f"{key}_mean"] for f in fields]
+    ci95 = [np.nan_to_num(f["row"][f"{key}_ci95"]) for f in fields]
+    ax.errorbar(B, mean, yerr=ci95, capsize=3, **style)
+
+
+def interval_note(fields):
+    """What the error bars are, and the seeds per B."""
+    seeds = sorted({f["row"]["seeds"] for f in fields})
+    return (f"mean and 95 % confidence interval of the mean (none for one seed); "
+            f"seeds per B: {', '.join(map(str, seeds))}")
 
 
 def plot_cake_against_field(fields):
-    B = [f["row"]["B_T"] for f in fields]
     fig, axes = plt.subplots(2, 2, figsize=(9, 7))
     for ax, key, label in [(axes[0, 0], "porosity", "cake porosity ε"),
                            (axes[0, 1], "tortuosity", "tortuosity τ"),
                            (axes[1, 0], "specificResistance_per_m2", "specific resistance r_c [1/m²]"),
                            (axes[1, 1], "meanAgglomerateSize", "mean agglomerate size [particles]")]:
-        mean = [f["row"][f"{key}_mean"] for f in fields]
-        ci95 = [np.nan_to_num(f["row"][f"{key}_ci95"]) for f in fields]
-        ax.errorbar(B, mean, yerr=ci95, fmt="o-", capsize=3)
+        plot_against_field(ax, fields, key, fmt="o-")
         ax.set_xlabel("B [T]")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    seeds = sorted({f["row"]["seeds"] for f in fields})
-    fig.suptitle(f"mean and 95 % confidence interval of the mean (none for one seed); "
-                 f"seeds per B: {', '.join(map(str, seeds))}", fontsize=9)
-    fig.tight_layout()
-    fig.savefig("cakeVsField.png", dpi=120)
+    fig.suptitle(interval_note(fields), fontsize=9)
+    save_figure(fig, "cakeVsField.png")
 
 
 def plot_filtration_curves(fields, area, volume):
@@ -244,17 +274,14 @@ def plot_filtration_curves(fields, area, volume):
     ax.set_title(f"scale-up: A = {area:g} m²")
     ax.legend()
     ax.grid(alpha=0.3)
-    fig.tight_layout()
-    fig.savefig("filtrationCurves.png", dpi=120)
+    save_figure(fig, "filtrationCurves.png")
 
 
-def plot_phase_diagram(fields, clean_speed, gradient):
-    """Structural phase diagram over (v, B); a run marks a cake when it forms
-    in at least half of the seeds."""
-    p = fields[0]["params"]
-    B = [f["row"]["B_T"] for f in fields]
+def phase_diagram(p, b_largest, gradient):
+    """The structural phase diagram over (v, B) up to beyond the largest B of
+    the runs, without the runs: figure and axes."""
     fig, ax = plt.subplots(figsize=(6.5, 4.5))
-    b_axis = np.linspace(1e-3, max(0.12, 1.2 * max(B)), 200)
+    b_axis = np.linspace(1e-3, max(0.12, 1.2 * b_largest), 200)
     v_axis = np.logspace(-5, -1, 200)
     es = np.array([[structuring(p, v, b) for b in b_axis] for v in v_axis])
     cs = ax.contour(b_axis, v_axis, es, levels=[1, 10], colors=["tab:blue", "tab:orange"])
@@ -262,17 +289,23 @@ def plot_phase_diagram(fields, clean_speed, gradient):
     hold = [holding_speed(p, b, gradient) for b in b_axis]
     ax.fill_between(b_axis, 1e-5, np.maximum(hold, 1e-5), color="tab:green", alpha=0.2,
                     label="field holds the beads (no cake)")
-    for f in fields:
-        ax.plot(f["row"]["B_T"], clean_speed, "ko" if f["row"][f"{FLAG}_fraction"] >= 0.5 else "kx")
-    ax.plot([], [], "ko", label="run: cake forms")
-    ax.plot([], [], "kx", label="run: no cake during filtration")
     ax.set_yscale("log")
     ax.set_xlabel("B [T]")
     ax.set_ylabel("filtrate velocity v [m/s]")
     ax.set_title(f"grad B = {gradient:g} 1/m · B; ordered below E_S = 1, unstructured above 10", fontsize=9)
+    return fig, ax
+
+
+def plot_phase_diagram(fields, clean_speed, gradient):
+    """The phase diagram with the runs of the sweep; a run marks a cake when
+    it forms in at least half of the seeds."""
+    fig, ax = phase_diagram(fields[0]["params"], max(f["row"]["B_T"] for f in fields), gradient)
+    for f in fields:
+        ax.plot(f["row"]["B_T"], clean_speed, "ko" if forms_cake(f) else "kx")
+    ax.plot([], [], "ko", label="run: cake forms")
+    ax.plot([], [], "kx", label="run: no cake during filtration")
     ax.legend(fontsize=8, loc="lower right")
-    fig.tight_layout()
-    fig.savefig("phaseDiagram.png", dpi=120)
+    save_figure(fig, "phaseDiagram.png")
 
 
 def main():
