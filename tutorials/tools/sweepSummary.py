@@ -61,6 +61,7 @@ CAKE_COLUMNS = ("cakeHeight_m", "porosity", "tortuosity", "specificResistance_pe
 QUANTITIES = list(CAKE_COLUMNS) + ["cakeOnset_s", "filtrationTime_s", "filtrateVolume_m3",
                                    "finalFiltrateVelocity_m_per_s", "cakeVolumePerFiltrateVolume"]
 FLAG = "cakeFormsDuringFiltration"
+ERROR_BARS = "mean and 95 % confidence interval of the mean (none for one seed)"
 
 
 def entries(path):
@@ -236,11 +237,9 @@ def plot_against_field(ax, fields, key, **style):
     ax.errorbar(B, mean, yerr=ci95, capsize=3, **style)
 
 
-def interval_note(fields):
-    """What the error bars are, and the seeds per B."""
-    seeds = sorted({f["row"]["seeds"] for f in fields})
-    return (f"mean and 95 % confidence interval of the mean (none for one seed); "
-            f"seeds per B: {', '.join(map(str, seeds))}")
+def seeds_note(fields):
+    """The numbers of seeds per B of a sweep."""
+    return f"seeds per B: {', '.join(map(str, sorted({f['row']['seeds'] for f in fields})))}"
 
 
 def plot_cake_against_field(fields):
@@ -253,7 +252,7 @@ def plot_cake_against_field(fields):
         ax.set_xlabel("B [T]")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
-    fig.suptitle(interval_note(fields), fontsize=9)
+    fig.suptitle(f"{ERROR_BARS}; {seeds_note(fields)}", fontsize=9)
     save_figure(fig, "cakeVsField.png")
 
 
