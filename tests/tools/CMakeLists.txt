@@ -7,5 +7,6 @@ endfunction()
 
 add_tool_test(tools.ensembleStats testEnsembleStats.py)
 add_tool_test(tools.sweepSummary testSweepSummary.py)
+add_tool_test(tools.loadingSummary testLoadingSummary.py)
 add_tool_test(tools.stiffnessSummary testStiffnessSummary.py)
 add_tool_test(tools.tradeTable testTradeTable.py)
