@@ -76,6 +76,40 @@ setEntry $props flowModel turbulent
 expectFailure log.flowModel magFiltFoam
 check "unknown flow model lists valid ones" logHas log.flowModel "Unknown flowModel type turbulent"
 
+# Out-of-range and malformed values: each names the dictionary, the entry,
+# the value and what is expected.
+rangeCase() { # <entry> <value> <expected range as in the message>
+    cp props.orig $props
+    setEntry $props "$1" "$2"
+    expectFailure "log.range.${1##*/}" magFiltFoam
+    check "$1 = $2 refused with its range" logHas "log.range.${1##*/}" \
+        "Entry '${1##*/}' of dictionary .*magDEMProperties.*${1%/*}.? is $2; expected a value in \[$3\]"
+}
+rangeCase particles/solidFraction 0.5 "1e-09, 0.38"
+rangeCase particles/diameterSpread 1.5 "0, 0.99"
+rangeCase contactProps/forceScale -1 "1e-30, 1e\+300"
+rangeCase contactProps/allowedOverlapFraction 0 "1e-06, 0.5"
+rangeCase neighbourSearch/skinDiameters -1 "0, 5"
+rangeCase integration/timeStep -1 "0, 1"
+rangeCase integration/slowInterval 0 "1, 1000000"
+rangeCase material/viscosity 0 "1e-07, 1000"
+
+cp props.orig $props
+setEntry $props magneticField/direction "(0 0 0)"
+expectFailure log.direction magFiltFoam
+check "a zero field direction is refused" logHas log.direction \
+    "Entry 'direction' of dictionary .*magneticField.? must be a non-zero vector"
+cp props.orig $props
+setEntry $props magnetisation/law foo
+expectFailure log.law magFiltFoam
+check "an unknown magnetisation law is named" logHas log.law "Unknown law 'foo' in dictionary .*magnetisation"
+check "the valid laws are listed" logHas log.law "Valid law names: .*langevin.*tabulated"
+cp props.orig $props
+setEntry $props contactProps/forceScale big
+expectFailure log.notANumber magFiltFoam
+check "a word for a number names the entry and the line" logHas log.notANumber \
+    "expected scalar value, found on line [0-9]+: word 'big'"
+
 cp props.orig $props
 foamDictionary -entry particles/diameter -remove $props > /dev/null
 expectFailure log.missing magFiltFoam
@@ -133,6 +167,13 @@ fileCase nan "nan 2e-5 1e-5 5e-6" "beads.dat:3: 'nan 2e-5 1e-5 5e-6': expected f
 fileCase extraColumn "2e-5 2e-5 1e-5 5e-6 1" "beads.dat:3: .*and nothing else"
 fileCase outside "2e-5 2e-5 2e-4 5e-6" "beads.dat:3: centre .* lies outside the box"
 fileCase overlap "1.4e-5 1e-5 1e-5 5e-6" "beads.dat:2: overlaps .*beads.dat:3 by .* more than the allowed"
+fileCase zeroDiameter "2e-5 2e-5 1e-5 0" "beads.dat:3: '2e-5 2e-5 1e-5 0': expected four finite numbers .*diameter > 0"
+fileCase infinite "2e-5 inf 1e-5 5e-6" "beads.dat:3: '2e-5 inf 1e-5 5e-6': expected four finite numbers"
+fileCase text "abc 2e-5 1e-5 5e-6" "beads.dat:3: 'abc 2e-5 1e-5 5e-6': expected four finite numbers"
+fileCase threeColumns "2e-5 2e-5 1e-5" "beads.dat:3: '2e-5 2e-5 1e-5': expected four finite numbers"
+rm beads.dat
+expectFailure log.noFile magFiltFoam
+check "a missing particle file is named" logHas log.noFile "cannot open particle file '.*beads.dat'"
 
 # A tabulated magnetisation curve: it starts at (0 0); a field above its
 # last point stops unless the curve is declared saturated there.
