@@ -136,7 +136,8 @@ def plot_phase_diagram(loadings, gradient, path):
         ax.plot([], [], marker, ms=size, color=colour, label=f"{loading}: cake forms")
         ax.plot([], [], marker, ms=size, color=colour, mfc="none",
                 label=f"{loading}: no cake during filtration")
-    ax.legend(fontsize=8, loc="lower right")
+    fig.set_size_inches(9, 4.5)  # the legend beside the diagram, off the runs
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.02, 1))
     save_figure(fig, path)
 
 
