@@ -99,7 +99,17 @@ def load_run(path):
            "cakeHeight_m": float(cake["cakeHeight_m"][-1])}
     run.update({curve: flow[column] for curve, column in CURVES})
     run.update({column: float(cake[column][-1]) for column, _, _ in FINALS})
+    run["cake"] = cake
     return run
+
+
+def at_time(run, t):
+    """The run with its cake values those of the last analysis at or before t."""
+    cake = run["cake"]
+    k = max(int(np.searchsorted(cake["time_s"], t, side="right")) - 1, 0)
+    view = dict(run, duration=t)
+    view.update({column: float(cake[column][k]) for column, _, _ in FINALS})
+    return view
 
 
 def seed_dirs(b_dir):
@@ -261,11 +271,26 @@ def check_lines(compared, scatters):
 
 
 def section(scene, b, methods):
-    """The Markdown section of one scene and B; None without the reference's seed 1."""
+    """The Markdown section of one scene and B; None without the reference's seed 1.
+    A second table compares the cakes at the earliest end of the section's runs:
+    where the end itself scatters, the final values also differ by the time
+    they are taken at."""
     ref = methods.get(REFERENCE, {}).get(1)
     if ref is None:
         note(f"{scene}, B = {b}: no finished {REFERENCE} seed 1, left out")
         return None
+    earliest = min(run["duration"] for runs in methods.values() for run in runs.values())
+    common = {m: {k: at_time(r, earliest) for k, r in runs.items()} for m, runs in methods.items()}
+    lines = [f"### {scene}, B = {b} T", "", reference_line(ref), ""]
+    lines += comparison(scene, b, methods)
+    lines += ["", f"At t = {earliest:.4g} s, the earliest end of these runs (duration: 0):", ""]
+    return lines + comparison(scene, b, common)
+
+
+def comparison(scene, b, methods):
+    """The table of every method against the reference seed 1, its scatter and
+    ensemble rows, and the check lines."""
+    ref = methods[REFERENCE][1]
     compared, scatters = [], []
     for method in sorted(methods, key=method_key):
         runs = methods[method]
@@ -275,8 +300,7 @@ def section(scene, b, methods):
             note(f"{scene}, B = {b}, {method}: no finished seed 1, no error row")
         if len(runs) >= 2:
             scatters.append((method, len(runs), scatter(list(runs.values()), ref)))
-    lines = [f"### {scene}, B = {b} T", "", reference_line(ref), "",
-             "| " + " | ".join(HEADINGS) + " |", "|" + "---|" * len(HEADINGS)]
+    lines = ["| " + " | ".join(HEADINGS) + " |", "|" + "---|" * len(HEADINGS)]
     lines += [table_row(f"`{m}`", "1", cells, True) for m, cells in compared]
     lines += [table_row(f"sd over {n} seeds (`{m}`)", str(n), cells, False)
               for m, n, cells in scatters]

@@ -71,6 +71,13 @@ def table(lines):
     return {row[0]: dict(zip(rows[0], row)) for row in rows[1:]}
 
 
+def first_table(lines):
+    """The lines of the first Markdown table in lines."""
+    start = next(k for k, line in enumerate(lines) if line.startswith("| "))
+    end = next((k for k in range(start, len(lines)) if not lines[k].startswith("|")), len(lines))
+    return lines[start:end]
+
+
 class TradeTableTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -82,7 +89,10 @@ class TradeTableTest(unittest.TestCase):
                                 capture_output=True, text=True)
         cls.text, cls.notes = result.stdout, result.stderr
         cls.lines = cls.text.splitlines()
-        cls.rows = table(cls.lines[cls.lines.index("### scene, B = 0 T"):])
+        scene = cls.lines[cls.lines.index("### scene, B = 0 T"):]
+        cls.rows = table(first_table(scene))
+        cls.common_rows = table(first_table(scene[scene.index(next(
+            line for line in scene if line.startswith("At t = "))):]))
         subprocess.run([sys.executable, TRADE_TABLE, work, "--output", cls.output], check=True,
                        capture_output=True)
 
@@ -103,11 +113,18 @@ class TradeTableTest(unittest.TestCase):
         # eps 0.53, 0.55 against 0.50, 0.52: +0.03; Welch: sqrt(1e-4 + 1e-4) t(0.975, 2)
         # = 0.01414 * 4.303 = 0.061
         key = "mean difference, `overdamped_1` (2 seeds) − `exponentialVerlet` (2)"
-        row = next(cells for first, cells in table(self.lines[self.lines.index(
-            "### ensemble, B = 0 T"):self.lines.index("### scene, B = 0 T")]).items()
-            if first == key)
+        row = table(first_table(self.lines[self.lines.index("### ensemble, B = 0 T"):]))[key]
         self.assertEqual(row["ε"], "+0.03 ± 0.061")
         self.assertEqual(row["r_c"], "0 ± 0")
+
+    def test_cakes_at_the_earliest_end(self):
+        # the runs end at 1 s and 1.1 s: at 1 s every run's last analysis is its
+        # final one but for the seeds ending at 1.1 s, whose row at 1 s is the
+        # first (0.1 s, eps 0.9); the durations are all 1 s
+        self.assertIn("At t = 1 s, the earliest end of these runs (duration: 0):", self.lines)
+        row = self.common_rows["`overdamped_1`"]
+        self.assertEqual((row["duration"], row["ε"]), ("0", "+0.4"))
+        self.assertEqual(self.common_rows["`overdamped_0.25`"]["ε"], "0")
 
     def test_reference_line(self):
         self.assertIn("Reference `exponentialVerlet`, seed 1: wall time 10 s, duration 1 s, final"
