@@ -2,7 +2,7 @@
 // tortuosity, and the 1D filtration laws that use them.
 //
 // Description
-//     doc/theory/cakeAnalysis.md (C6)-(C13); physics.md section 5.
+//     doc/theory/cakeAnalysis.md (C6)-(C13); doc/theory/physics.md section 5.
 //
 //     Layers. eps_k is the mean porosity of layer k (cells with iz = k), the
 //     lateral average eps(z) (C7). Scanning up from the filter medium, the

@@ -2,7 +2,7 @@
 // filtration curve.
 //
 // Description
-//     physics.md (S19), (S20); doc/theory/cakeAnalysis.md (C18)-(C20).
+//     doc/theory/physics.md (S19), (S20); doc/theory/cakeAnalysis.md (C18)-(C20).
 //
 //     Structuring parameter, hydrodynamic over magnetic dipole energy (S19):
 //

@@ -1,7 +1,7 @@
 // magDEM: soft-sphere contact, particle-particle and particle-wall.
 //
 // Description
-//     physics.md (S7)-(S11). Overlap lambda = a_i + a_j - r > 0, n from j to
+//     doc/theory/physics.md (S7)-(S11). Overlap lambda = a_i + a_j - r > 0, n from j to
 //     i, v = v_i - v_j, v_n = v.n, v_t = v - v_n n, R* = a_i a_j/(a_i + a_j),
 //     m_eff = m_i m_j/(m_i + m_j).
 //
@@ -35,8 +35,8 @@
 //
 //     Walls: infinite mass, m_eff = m. forceScale mode: the k_n, k_t and
 //     delta* of a pair of two beads like this one (d_ij = d, R* = a/2), so
-//     that the filter medium has the pair's k_n (physics.md S8 "the same
-//     k_n") and reaches F_max at the same overlap delta* = f d.
+//     that the filter medium has the pair's k_n (doc/theory/physics.md S8
+//     "the same k_n") and reaches F_max at the same overlap delta* = f d.
 //     youngsModulus mode: sphere-plane Hertz, R* = a. noSlip (the filter medium): no Coulomb
 //     limit, a pure spring-dashpot with k_t,stat. A law with
 //     muStatic = muDynamic = 0 is frictionless: no tangential force at all
@@ -69,7 +69,8 @@ struct Contact {
     struct Params {
         Stiffness stiffness = Stiffness::forceScale;
         // mode forceScale, (S8)-(S10)
-        double forceScale = 2e-9;              // F_max, N (vdW at a_0, the largest force of physics.md 7)
+        double forceScale = 2e-9;              // F_max, N (vdW at a_0, the largest force
+                                               // of doc/theory/physics.md 7)
         double allowedOverlapFraction = 0.015; // delta*/d_ij, dimensionless
         double dampingCoefficient = 0.3;       // c_n (S9), dimensionless
         // mode youngsModulus (defaults: the LIGGGHTS peer scene, not the source)

@@ -1,7 +1,7 @@
 // magDEM: magnetic dipole-dipole interaction of point moments.
 //
 // Description
-//     physics.md (S6). Moments m_i = |m_i| mhat_i, rij = x_i - x_j, r = |rij|,
+//     doc/theory/physics.md (S6). Moments m_i = |m_i| mhat_i, rij = x_i - x_j, r = |rij|,
 //     n = rij/r, c_i = mhat_i.n, c_j = mhat_j.n, c_ij = mhat_i.mhat_j:
 //
 //         U     = (mu_0/(4 pi r^3)) |m_i||m_j| (c_ij - 3 c_i c_j)

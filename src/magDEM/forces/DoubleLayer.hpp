@@ -1,7 +1,7 @@
 // magDEM: electrostatic double-layer repulsion between like spheres.
 //
 // Description
-//     Linear superposition approximation, physics.md (S4), with the sign of
+//     Linear superposition approximation, doc/theory/physics.md (S4), with the sign of
 //     the source's bracket corrected (like charges repel at every distance):
 //
 //         U(r) = A a_i a_j exp(-kappa h) / r,       h = r - a_i - a_j
@@ -18,7 +18,7 @@
 //     everywhere.
 //
 // Usage
-//     DoubleLayer dl;                      // reference scene of physics.md 6
+//     DoubleLayer dl;                      // reference scene of doc/theory/physics.md 6
 //     const double f = dl.radialForce(r, ai, aj); // > 0: repulsive
 //
 // Documentation: doc/models/doubleLayer.md

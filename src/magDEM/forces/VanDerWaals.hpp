@@ -1,7 +1,7 @@
 // magDEM: van der Waals attraction between two spheres (Hamaker, exact).
 //
 // Description
-//     Exact sphere-sphere Hamaker interaction, physics.md (S5). With
+//     Exact sphere-sphere Hamaker interaction, doc/theory/physics.md (S5). With
 //     r the centre distance, s = a_i + a_j, t = |a_i - a_j|,
 //     P = r^2 - s^2, Q = r^2 - t^2:
 //

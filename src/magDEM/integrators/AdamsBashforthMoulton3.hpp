@@ -1,5 +1,5 @@
 // magDEM: the third-order Adams-Bashforth-Moulton predictor-corrector of the
-// source study (physics.md S12-S14), drag treated explicitly:
+// source study (doc/theory/physics.md S12-S14), drag treated explicitly:
 //   predictor  x* = x_n + h/12 (23 v_n - 16 v_{n-1} + 5 v_{n-2})
 //              v* = v_n + h/12 (23 a_n - 16 a_{n-1} + 5 a_{n-2})
 //   a_{n+1} = a(x*, v*)

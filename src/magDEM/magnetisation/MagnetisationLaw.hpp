@@ -1,4 +1,4 @@
-// magDEM: anhysteretic mass magnetisation M(B) of the beads, physics.md 4.
+// magDEM: anhysteretic mass magnetisation M(B) of the beads, doc/theory/physics.md 4.
 //
 // Description
 //     Interface of the magnetisation laws. M is mass-specific (A m^2/kg;

@@ -1,5 +1,5 @@
 // magDEM: every setting of a scene, in SI units, with the reference scene of
-// physics.md section 6 as defaults. The OpenFOAM side fills it from
+// doc/theory/physics.md section 6 as defaults. The OpenFOAM side fills it from
 // constant/magDEMProperties; tests and benchmarks fill it directly.
 #pragma once
 
