@@ -4,7 +4,7 @@
 # surface stops above the beads it swept onto the medium (C23b) without
 # crushing them. B_crit of the force balance against a bisection of its own:
 #   rho_s V M(B) 3820 B = (rho_s - rho_l) V g + 3 pi eta d v,  v = dp/(eta R_m)
-# with the Langevin M(B) of the case (physics.md S3; sweepSummary.py).
+# with the Langevin M(B) of the case (doc/theory/physics.md S3; sweepSummary.py).
 mkdir -p tutorials/ruth1D
 cp -r "$MAGFILTFOAM_DIR/tutorials/tools" tutorials/
 cp -r "$MAGFILTFOAM_DIR/tutorials/ruth1D/magneticHold" tutorials/ruth1D/

@@ -35,7 +35,7 @@ TEST(StokesDrag, CoefficientAndForce)
     EXPECT_NEAR(law.coefficient(d), c, 1e-15 * c);
     const Vec3 u(0.0, 0.0, -0.06), v(1e-4, -2e-4, 3e-4);
     EXPECT_NEAR((law.force(d, u, v) - c * (u - v)).norm(), 0.0, 1e-15 * c * (u - v).norm());
-    // Stokes relaxation time of the reference bead, physics.md 7: ~1.9e-6 s (10%).
+    // Stokes relaxation time of the reference bead, doc/theory/physics.md 7: ~1.9e-6 s (10%).
     const double tau = 1400.0 * volume(d) / law.coefficient(d);
     EXPECT_NEAR(tau, 1.9e-6, 0.19e-6);
 }

@@ -1,4 +1,4 @@
-// The orders of magnitude of physics.md section 7 (reference scene, d = 5 um,
+// The orders of magnitude of doc/theory/physics.md section 7 (reference scene, d = 5 um,
 // rho_s = 1400 kg/m^3) reproduced by the force laws. Section 7 rounds to one
 // or two digits: tolerance 10% where it gives two, and "rounds to" where it
 // gives one.

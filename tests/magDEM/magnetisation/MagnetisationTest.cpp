@@ -1,4 +1,4 @@
-// Tests of the magnetisation laws (physics.md 4) and their selection by name.
+// Tests of the magnetisation laws (doc/theory/physics.md 4) and their selection by name.
 #include "magDEM/magnetisation/Langevin.hpp"
 #include "magDEM/magnetisation/MagnetisationFactory.hpp"
 #include "magDEM/magnetisation/Tabulated.hpp"

@@ -13,7 +13,7 @@ using namespace magDEM;
 
 namespace {
 
-// The reference scene (physics.md section 6) in a small periodic box.
+// The reference scene (doc/theory/physics.md section 6) in a small periodic box.
 SceneSettings referenceScene(double B)
 {
     SceneSettings s;
