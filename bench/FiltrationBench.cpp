@@ -1,5 +1,6 @@
 // magDEM benchmark: the reference filtration scene with every force on
-// (physics.md section 6, doc/userGuide/magDEMProperties.md defaults), and the memory per particle.
+// (doc/theory/physics.md section 6, doc/userGuide/magDEMProperties.md defaults), and the
+// memory per particle.
 //
 // Speed (--mode speed): 700 beads of 5 um (rho_s = 1400 kg/m^3) in water,
 // c_v = 0.095, box 4e-5 x 4e-5 x 3e-4 m (periodic x, y; filter medium below,
