@@ -1,13 +1,20 @@
 #include "magDEM/core/Particles.hpp"
 
+#include <algorithm>
+
 namespace magDEM {
 
 double sphereVolume(double d) { return constants::pi * d * d * d / 6.0; }
 
 double Particles::meanDiameter() const
 {
+    // Summed in ascending order: the same bits whatever the storage order
+    // (a restart reads the particles in the order of the written state,
+    // and the contact force scale 'auto' depends on this mean).
+    std::vector<double> ascending = diameter;
+    std::sort(ascending.begin(), ascending.end());
     double sum = 0.0;
-    for (double d : diameter) sum += d;
+    for (double d : ascending) sum += d;
     return size() > 0 ? sum / size() : 0.0;
 }
 

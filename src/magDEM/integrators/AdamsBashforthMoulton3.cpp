@@ -1,6 +1,7 @@
 #include "magDEM/integrators/AdamsBashforthMoulton3.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <utility>
 
 namespace magDEM {
@@ -80,6 +81,35 @@ void AdamsBashforthMoulton3::permute(const std::vector<Index>& order)
     permuteValues(x0_, order);
     for (auto& v : v_) permuteValues(v, order);
     for (auto& a : a_) permuteValues(a, order);
+}
+
+IntegratorHistory AdamsBashforthMoulton3::history() const
+{
+    if (x0_.empty()) return {};
+    return {stepsKnown_, {x0_, v_[0], v_[1], v_[2], a_[0], a_[1], a_[2]}};
+}
+
+void AdamsBashforthMoulton3::setHistory(const IntegratorHistory& h)
+{
+    const auto& arrays = h.arrays;
+    if (arrays.empty()) {
+        x0_.clear(); // sized again, empty, at the next step
+        stepsKnown_ = 0;
+        return;
+    }
+    const bool fits = arrays.size() == 7 && h.stepsKnown >= 0 && h.stepsKnown <= 3
+                      && std::all_of(arrays.begin(), arrays.end(), [&](const std::vector<Vec3>& a) {
+                             return a.size() == arrays[0].size();
+                         });
+    if (!fits)
+        throw std::invalid_argument("ABM3: the history must be 7 arrays of one size (x, 3 v, 3 a)"
+                                    " and 0 to 3 known steps");
+    x0_ = arrays[0];
+    for (int k = 0; k < 3; ++k) {
+        v_[k] = arrays[1 + k];
+        a_[k] = arrays[4 + k];
+    }
+    stepsKnown_ = h.stepsKnown;
 }
 
 } // namespace magDEM

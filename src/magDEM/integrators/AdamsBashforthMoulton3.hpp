@@ -21,6 +21,9 @@ public:
     void endStep(Particles& p, const LinearDrag& drag, double dt) override;
     void permute(const std::vector<Index>& order) override;
     void reset() override { stepsKnown_ = 0; }
+    // x_n, v_n, v_{n-1}, v_{n-2}, a_n, a_{n-1}, a_{n-2} (none before the first step)
+    IntegratorHistory history() const override;
+    void setHistory(const IntegratorHistory& history) override;
 
 private:
     // acceleration including the explicit drag, from the current force

@@ -18,6 +18,13 @@ bool Integrator::stridesLookStable(const Particles& p, double dt) const
     return !suspect;
 }
 
+void Integrator::setHistory(const IntegratorHistory& history)
+{
+    if (!history.arrays.empty())
+        throw std::invalid_argument(std::string("integrator ") + name()
+                                    + " keeps no history, but the state holds one");
+}
+
 std::vector<std::string> integratorNames() { return {"ABM3", "exponentialVerlet", overdampedImplicit}; }
 
 std::unique_ptr<Integrator> makeIntegrator(const std::string& name)

@@ -43,6 +43,14 @@ struct LinearDrag {
     bool rotationalActive() const { return !rotationalCoefficient.empty(); }
 };
 
+// What an integrator carries from one step to the next (a multistep
+// history), for an exact restart: per-particle arrays in storage order and
+// how many past steps they hold.
+struct IntegratorHistory {
+    int stepsKnown = 0;
+    std::vector<std::vector<Vec3>> arrays;
+};
+
 class Integrator {
 public:
     virtual ~Integrator() = default;
@@ -51,8 +59,13 @@ public:
     virtual void endStep(Particles& p, const LinearDrag& drag, double dt) = 0;
     // Keep per-particle history aligned after Particles::permute(order).
     virtual void permute(const std::vector<Index>& order) = 0;
-    // Forget the history (the trajectory restarts, e.g. after a restart).
+    // Forget the history (the trajectory starts again, e.g. another step length).
     virtual void reset() = 0;
+    // The history carried to the next step (default: none) and its
+    // restoration (same particle order; throws std::invalid_argument if it
+    // is not one this integrator wrote).
+    virtual IntegratorHistory history() const { return {}; }
+    virtual void setHistory(const IntegratorHistory& history);
     // Whether endStep changes positions (then the caller wraps them again).
     virtual bool movesPositionsAtEnd() const { return true; }
     // After endStep: false if strideSuspect holds for some particle (the

@@ -1,5 +1,7 @@
 #include "magDEM/io/ParticleState.hpp"
 
+#include "magDEM/io/AtomicFile.hpp"
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
@@ -19,23 +21,19 @@ bool endOfRow(std::istringstream& fields)
 
 void writeParticleState(const std::string& path, const Particles& p)
 {
-    const std::string temporary = path + ".tmp";
-    {
-        std::FILE* f = std::fopen(temporary.c_str(), "w");
-        if (!f) throw std::runtime_error("cannot write particle state '" + temporary + "'");
-        std::fprintf(f, "# magDEM particle state: id x y z vx vy vz d wx wy wz (SI units)\n");
-        for (Index i = 0; i < p.size(); ++i) {
-            const Vec3& x = p.position[i];
-            const Vec3& v = p.velocity[i];
-            const Vec3& w = p.angularVelocity[i];
-            std::fprintf(f, "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
-                         static_cast<long long>(p.id[i]), x.x(), x.y(), x.z(), v.x(), v.y(), v.z(),
-                         p.diameter[i], w.x(), w.y(), w.z());
-        }
-        if (std::fclose(f) != 0) throw std::runtime_error("error writing particle state '" + temporary + "'");
+    std::string text = "# magDEM particle state: id x y z vx vy vz d wx wy wz (SI units)\n";
+    char row[512];
+    for (Index i = 0; i < p.size(); ++i) {
+        const Vec3& x = p.position[i];
+        const Vec3& v = p.velocity[i];
+        const Vec3& w = p.angularVelocity[i];
+        std::snprintf(row, sizeof row,
+                      "%lld %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g\n",
+                      static_cast<long long>(p.id[i]), x.x(), x.y(), x.z(), v.x(), v.y(), v.z(),
+                      p.diameter[i], w.x(), w.y(), w.z());
+        text += row;
     }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
-        throw std::runtime_error("cannot rename '" + temporary + "' to '" + path + "'");
+    writeFileAtomically(path, text);
 }
 
 Particles readParticleState(const std::string& path, double solidDensity)

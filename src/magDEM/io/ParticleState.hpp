@@ -7,8 +7,10 @@
 // (w: the angular velocity, rad/s; a row without it, as written before
 // rotation existed, reads as w = 0.) Values are written with 17 significant
 // digits, so a restart continues from the same positions and velocities to
-// the last bit. Contact history
-// (tangential springs) is not part of the state: a restarted run re-forms it.
+// the last bit. Rows are in storage order (a spatial sort permutes it; the
+// pair forces are summed in that order). The rest of the engine's state
+// (contact and integrator history, clock, neighbour list) is in
+// EngineState.hpp. Written atomically (AtomicFile.hpp).
 #pragma once
 
 #include "magDEM/core/Particles.hpp"

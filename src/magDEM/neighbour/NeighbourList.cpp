@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <unordered_map>
 
 namespace magDEM {
 
@@ -152,6 +153,47 @@ bool NeighbourList::update(const Particles& particles, const Domain& domain, boo
     if (!forceRebuild && !needsRebuild(particles)) return false;
     build(particles, domain);
     return true;
+}
+
+std::vector<PairSpring> NeighbourList::springs() const
+{
+    std::vector<PairSpring> found;
+    for (Index i = 0; i + 1 < static_cast<Index>(offsets_.size()); ++i)
+        for (Index k = offsets_[i]; k < offsets_[i + 1]; ++k)
+            if (withHistory_ && history_[k] != Vec3::Zero())
+                found.push_back({refIds_[i], refIds_[neighbours_[k]], history_[k]});
+    return found;
+}
+
+void NeighbourList::restore(const Particles& atBuild, const Domain& domain, std::int64_t builds,
+                            const std::vector<PairSpring>& springs)
+{
+    built_ = false; // nothing to carry over: the springs are set below
+    build(atBuild, domain);
+    rebuilds_ = builds;
+    std::unordered_map<ParticleId, Index> indexOf;
+    for (Index i = 0; i < atBuild.size(); ++i) indexOf.emplace(atBuild.id[i], i);
+    for (const PairSpring& spring : springs) {
+        const auto a = indexOf.find(spring.first), b = indexOf.find(spring.second);
+        const bool known = a != indexOf.end() && b != indexOf.end();
+        const Index k = known ? entryOf(a->second, b->second) : -1;
+        if (!withHistory_ || k < 0)
+            throw std::invalid_argument("magDEM::NeighbourList: the spring of particles "
+                                        + std::to_string(spring.first) + " and "
+                                        + std::to_string(spring.second)
+                                        + " has no pair in the list built at the"
+                                          " state's positions");
+        history_[k] = spring.value;
+    }
+}
+
+Index NeighbourList::entryOf(Index a, Index b) const
+{
+    const Index i = std::min(a, b), j = std::max(a, b); // the half list holds j > i in row i
+    const auto first = neighbours_.begin() + offsets_[i];
+    const auto last = neighbours_.begin() + offsets_[i + 1];
+    const auto hit = std::find(first, last, j);
+    return hit == last ? -1 : static_cast<Index>(hit - neighbours_.begin());
 }
 
 } // namespace magDEM

@@ -30,6 +30,11 @@
 //     every nonzero entry to the same pair of particle ids in the new list
 //     (HistoryTransfer.hpp); a pair that left the list loses its history.
 //     Reset an entry (contact opened) by writing zero: resetHistory(k).
+//   Restart: springs() gives the nonzero entries by pair ids; restore()
+//     builds the list again at the positions and box of the last build
+//     (buildPositions(), buildDomain()), so the list, its row order and the
+//     next rebuild are those of the uninterrupted run, and puts the springs
+//     back.
 //
 // Usage
 //     NeighbourList list(cutoff, skin);    // metres, centre to centre
@@ -47,6 +52,12 @@
 #include <vector>
 
 namespace magDEM {
+
+// A nonzero tangential spring of the list, by the ids of its two particles.
+struct PairSpring {
+    ParticleId first, second;
+    Vec3 value;
+};
 
 class NeighbourList {
 public:
@@ -77,6 +88,17 @@ public:
     const std::vector<Vec3>& history() const { return history_; }
     void resetHistory(Index k) { history_[k].setZero(); } // contact opened
 
+    // The nonzero history entries, in list order.
+    std::vector<PairSpring> springs() const;
+    // The list as built from `atBuild` (the particles in their current
+    // order at their positions of the last build) in `domain`, having been
+    // built `builds` times, with the given springs. Throws
+    // std::invalid_argument if a spring's pair is not in the list.
+    void restore(const Particles& atBuild, const Domain& domain, std::int64_t builds,
+                 const std::vector<PairSpring>& springs);
+    const std::vector<Vec3>& buildPositions() const { return refPositions_; }
+    const Domain& buildDomain() const { return domain_; }
+
     Index particleCount() const { return static_cast<Index>(refIds_.size()); }
     Index pairCount() const { return static_cast<Index>(neighbours_.size()); }
     std::int64_t rebuildCount() const { return rebuilds_; } // builds so far
@@ -84,6 +106,8 @@ public:
 
 private:
     void checkDomain(const Domain& domain) const;
+    // The entry of the pair of storage indices a, b (-1: not in the list).
+    Index entryOf(Index a, Index b) const;
     // Neighbours j > i of particle i into rowScratch_; returns their count.
     Index searchRow(Index i);
 

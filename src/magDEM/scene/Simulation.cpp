@@ -225,8 +225,12 @@ void Simulation::setLiquidSurface(double z, double velocity)
 void Simulation::refreshSlowCadence()
 {
     // Spatial sort keeps neighbours close in memory; history follows the ids.
-    const auto order = spatialSortOrder(particles_, settings_.domain,
-                                        neighbours_->listRadius());
+    permuteStorage(spatialSortOrder(particles_, settings_.domain, neighbours_->listRadius()));
+    neighbours_->build(particles_, settings_.domain);
+}
+
+void Simulation::permuteStorage(const std::vector<Index>& order)
+{
     particles_.permute(order);
     if (integrator_) integrator_->permute(order);
     permuteValues(externalForce_, order);
@@ -235,7 +239,6 @@ void Simulation::refreshSlowCadence()
     permuteValues(drag_.liquidVelocity, order);
     if (drag_.active()) permuteValues(drag_.coefficient, order);
     if (drag_.rotationalActive()) permuteValues(drag_.rotationalCoefficient, order);
-    neighbours_->build(particles_, settings_.domain);
 }
 
 void Simulation::step()

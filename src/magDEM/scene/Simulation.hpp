@@ -13,6 +13,7 @@
 #include "magDEM/magnetisation/MagnetisationFactory.hpp"
 #include "magDEM/neighbour/NeighbourList.hpp"
 #include "magDEM/scene/SceneSettings.hpp"
+#include "magDEM/scene/SimulationState.hpp"
 
 #include <memory>
 #include <stdexcept>
@@ -52,8 +53,17 @@ public:
     void setLiquidSurface(double z, double velocity = 0.0);
     // Change the external field; magnetisation and moments follow.
     void setField(const MagneticField& field);
-    // Set the clock (a run continued from a written state starts at its time).
+    // Set the clock (a run continued from a particle state alone starts at its time).
     void setTime(double t) { time_ = t; }
+
+    // Everything but the particle state that determines the next steps
+    // (SimulationState.hpp). setState continues from a state() of a
+    // Simulation of the same settings and particles (in any order: they
+    // are put back in the state's order); throws std::invalid_argument if
+    // it does not fit them.
+    using State = SimulationState;
+    State state() const;
+    void setState(const State& state);
 
     const Particles& particles() const { return particles_; }
     const SceneSettings& settings() const { return settings_; }
@@ -93,6 +103,8 @@ private:
     Vec3 wallForceOn(Index i, Vec3& filterHistory, Vec3& torque) const;
     void wrapPositions();
     void refreshSlowCadence();
+    void permuteStorage(const std::vector<Index>& order); // every per-particle array
+    void checkStateFits(const State& state) const;
     void updateMagnetisation();
     void checkStability() const;
     void checkStrides() const; // reports a non-finite position or velocity, or a stride > d/2
