@@ -7,13 +7,16 @@ Application
 Description
     Coupled CFD-DEM solver for cake filtration of superparamagnetic beads
     in a magnetic field. The liquid flow model (none | ruth1D | cfd3D) and
-    the DEM scene are read from constant/magDEMProperties.
+    the DEM scene are read from constant/magDEMProperties. A run started
+    from a written time continues from it exactly (startFrom latestTime:
+    from the last complete one, timeDirectories.H).
 
 \*---------------------------------------------------------------------------*/
 
 #include "fvCFD.H"
 #include "flowModel.H"
 #include "magDEMCloud.H"
+#include "timeDirectories.H"
 
 int main(int argc, char *argv[])
 {
@@ -23,13 +26,16 @@ int main(int argc, char *argv[])
     );
 
     #include "setRootCase.H"
+    timeDirectories::removeIncomplete(args);  // resume from a complete time only
     #include "createTime.H"
+    timeDirectories::continueClock(runTime);
     #include "createMesh.H"
     #include "createFields.H"
 
     if (!isFile(magDEMCloud::stateFile(runTime, runTime.timeName())))
     {
         particles.writeParticles();  // the initial state
+        timeDirectories::markComplete(runTime);
     }
 
     Info<< "\nStarting time loop\n" << endl;
@@ -57,6 +63,7 @@ int main(int argc, char *argv[])
         {
             particles.writeParticles();
             flow->write();
+            timeDirectories::markComplete(runTime);  // last: the directory is complete
         }
 
         runTime.printExecutionTime(Info);

@@ -3,6 +3,10 @@
 #include "dictionaryChecks.H"
 #include "volFields.H"
 
+#include <cmath>
+#include <limits>
+#include <utility>
+
 Foam::meshVoxels::meshVoxels(const fvMesh& mesh, const magDEM::Domain& domain)
 {
     // edge lengths from the first cell's bounding box; bounds and cell count
@@ -157,4 +161,61 @@ Foam::cakeState Foam::analyseCake
         ),
         sim.domain()
     );
+}
+
+
+namespace
+{
+
+// The scalars of a cakeState by their names in the restart state
+const std::pair<const char*, Foam::scalar Foam::cakeState::*> cakeScalars[] =
+{
+    {"height", &Foam::cakeState::height},
+    {"top", &Foam::cakeState::top},
+    {"bedTop", &Foam::cakeState::bedTop},
+    {"porosity", &Foam::cakeState::porosity},
+    {"bulkPorosity", &Foam::cakeState::bulkPorosity},
+    {"tortuosity", &Foam::cakeState::tortuosity},
+    {"pathTortuosity", &Foam::cakeState::pathTortuosity},
+    {"geometricTortuosity", &Foam::cakeState::geometricTortuosity},
+    {"specificResistance", &Foam::cakeState::specificResistance},
+    {"bulkSpecificResistance", &Foam::cakeState::bulkSpecificResistance},
+    {"resistance", &Foam::cakeState::resistance},
+    {"slabThickness", &Foam::cakeState::slabThickness}
+};
+
+} // End anonymous namespace
+
+
+void Foam::addAnalysisState(dictionary& state, scalar analysisTime, const cakeState& cake)
+{
+    state.add("lastAnalysisTime", analysisTime);
+    dictionary d;
+    for (const auto& entry : cakeScalars)
+    {
+        const scalar v = cake.*entry.second;
+        if (std::isfinite(v)) d.add(entry.first, v);
+    }
+    d.add("tortuosityRule", cake.tortuosityRule);
+    d.add("depositParticles", cake.depositParticles);
+    d.add("slabPorosity", scalarList(cake.slabPorosity.begin(), cake.slabPorosity.end()));
+    state.add("cake", d);
+}
+
+
+bool Foam::readAnalysisState(const dictionary& state, scalar& analysisTime, cakeState& cake)
+{
+    const dictionary* d = state.findDict("cake");
+    if (!d || !state.found("lastAnalysisTime")) return false;
+    analysisTime = state.get<scalar>("lastAnalysisTime");
+    for (const auto& entry : cakeScalars)
+    {
+        cake.*entry.second =
+            d->getOrDefault<scalar>(entry.first, std::numeric_limits<scalar>::quiet_NaN());
+    }
+    cake.tortuosityRule = d->get<word>("tortuosityRule");
+    cake.depositParticles = d->get<label>("depositParticles");
+    const scalarList slabs(d->get<scalarList>("slabPorosity"));
+    cake.slabPorosity.assign(slabs.begin(), slabs.end());
+    return true;
 }

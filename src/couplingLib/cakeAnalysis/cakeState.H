@@ -111,6 +111,16 @@ cakeState analyseCake(const magDEMCloud& cloud, const magDEM::DepositCakeSetting
 //- The same from an analysis already made
 cakeState cakeStateOf(const magDEM::DepositCake& cake, const magDEM::Domain& domain);
 
+//- The last analysis in a flow model's restart state (uniform/<model>):
+//  its time, and the cake as the sub-dictionary 'cake' (a value that is not
+//  finite, e.g. geometricTortuosity without percolation, is left out and
+//  reads back as nan)
+void addAnalysisState(dictionary& state, scalar analysisTime, const cakeState& cake);
+
+//- Read it back; false, with nothing read, for a state without it (one
+//  written by an older version)
+bool readAnalysisState(const dictionary& state, scalar& analysisTime, cakeState& cake);
+
 } // End namespace Foam
 
 #endif

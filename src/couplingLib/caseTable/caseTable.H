@@ -5,6 +5,13 @@ Description
     particles, doc/ARCHITECTURE.md "Parallel runs"); the others' rows go
     nowhere.
 
+    Crash-safe rows: the values of a row gather in memory and every
+    complete row (up to its newline) goes to the file in one write call, so
+    a killed run leaves no half row; flush() puts the rows on the disk
+    (fsync), called at write times. A restart writes a new table under its
+    own start time, whose rows supersede the older table's from then on
+    (tutorials/tools/postProcessingTables.py).
+
 SourceFiles
     caseTable.C
 
@@ -13,7 +20,7 @@ SourceFiles
 #ifndef caseTable_H
 #define caseTable_H
 
-#include "OFstream.H"
+#include "OStringStream.H"
 #include "Time.H"
 
 namespace Foam
@@ -21,10 +28,20 @@ namespace Foam
 
 class caseTable
 {
-    autoPtr<OFstream> os_;
+    int fd_ = -1;               // the file (master processor only)
+    fileName path_;
+    OStringStream pending_;     // the row being written
     bool open_ = false;
 
+    //- Write the complete rows of pending_ in one call
+    void writeCompleteRows();
+
 public:
+
+    caseTable() = default;
+    caseTable(const caseTable&) = delete;
+    caseTable& operator=(const caseTable&) = delete;
+    ~caseTable();
 
     //- Open (truncate) <case>/postProcessing/<folder>/<file>, 10 digits
     void open(const Time& runTime, const fileName& folder, const word& file);
@@ -34,18 +51,23 @@ public:
     template<class Type>
     caseTable& operator<<(const Type& value)
     {
-        if (os_.valid()) os_() << value;
+        if (fd_ < 0) return *this;
+        pending_ << value;
+        writeCompleteRows();
         return *this;
     }
 
     //- Manipulators: nl is a character, endl and flush are these
     caseTable& operator<<(Ostream& (*manipulator)(Ostream&))
     {
-        if (os_.valid()) manipulator(os_());
+        if (fd_ < 0) return *this;
+        manipulator(pending_);
+        writeCompleteRows();
         return *this;
     }
 
-    void flush() { if (os_.valid()) os_().flush(); }
+    //- The rows written so far onto the disk
+    void flush();
 };
 
 } // End namespace Foam

@@ -4,6 +4,7 @@
 #include "Time.H"
 #include "Switch.H"
 
+#include "magDEM/io/EngineState.hpp"
 #include "magDEM/io/ParticleState.hpp"
 #include "magDEM/scene/ForceAudit.hpp"
 
@@ -49,6 +50,31 @@ Foam::fileName Foam::magDEMCloud::stateFile(const Time& runTime, const word& tim
 }
 
 
+Foam::fileName Foam::magDEMCloud::engineStateFile(const Time& runTime, const word& timeName)
+{
+    return stateFile(runTime, timeName).path()/"engineState.dat";
+}
+
+
+void Foam::magDEMCloud::continueFrom(const fileName& engineState)
+{
+    if (isFile(engineState))
+    {
+        guarded("reading the engine state", [&]
+        {
+            simulation_->setState(magDEM::readEngineState(engineState));
+        });
+        Info<< "magDEM: continuing exactly from " << engineState << " (step "
+            << simulation_->stepCount() << ", t = " << simulation_->time() << " s)" << endl;
+        return;
+    }
+    Info<< "magDEM: " << engineState << " is missing (a state written by an older version):"
+        << " the run continues from the particles without their contact history, integrator"
+        << " history and step count; it is not the uninterrupted run" << endl;
+    simulation_->setTime(mesh_.time().value()); // the DEM clock goes on
+}
+
+
 Foam::magDEMCloud::magDEMCloud
 (
     const fvMesh& mesh,
@@ -61,7 +87,7 @@ Foam::magDEMCloud::magDEMCloud
         IOobject("magDEMCloud", mesh.time().timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE)
     ),
     mesh_(mesh),
-    filtrateVelocity_(flow.characteristicSpeed())
+    filtrateVelocity_(flow.filtrateVelocity())
 {
     if (Pstream::master())
     {
@@ -105,7 +131,7 @@ Foam::magDEMCloud::magDEMCloud
         simulation_ = std::make_unique<magDEM::Simulation>(settings, std::move(particles));
     });
 
-    if (continuing) simulation_->setTime(mesh.time().value()); // the DEM clock goes on
+    if (continuing) continueFrom(engineStateFile(mesh.time(), mesh.time().timeName()));
     voxels_ = std::make_unique<meshVoxels>(mesh, simulation_->domain());
 
     const auto& sim = *simulation_;
@@ -145,6 +171,10 @@ void Foam::magDEMCloud::writeParticles()
             );
         }
         magDEM::writeParticleState(state, simulation_->particles());
+        magDEM::writeEngineState
+        (
+            engineStateFile(mesh_.time(), mesh_.time().timeName()), simulation_->state()
+        );
     });
 }
 

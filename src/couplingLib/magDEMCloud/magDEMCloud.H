@@ -7,9 +7,13 @@ Description
     constant/magDEMProperties and the mesh, prints the force audit, advances
     the particles over each solver time step in DEM substeps, and writes
     them at every write time: for ParaView as VTK/particles.vtp.series and,
-    for restarts and post-processing, as <time>/uniform/magDEM/particles.dat.
-    A run that starts from a time with that file continues from its state
-    (contact history is re-formed).
+    for restarts and post-processing, as <time>/uniform/magDEM/particles.dat
+    with the rest of the DEM's state in engineState.dat beside it (contact
+    and integrator history, clock, step count, neighbour list;
+    magDEM/scene/SimulationState.hpp). A run that starts from a time with
+    these files continues from them exactly: it is the uninterrupted run to
+    the last bit. A time with particles.dat alone (an older version's)
+    continues without the history, as the log says.
 
     The cloud is registered on the mesh as "magDEMCloud", so that function
     objects find the particles during the run.
@@ -54,6 +58,10 @@ class magDEMCloud
     scalar liquidSpeed_ = 0;
     scalar filtrateVelocity_ = 0;
 
+    //- A continued run: the engine state of the start time, or without
+    //  one (an older version's) the particles alone at the start time
+    void continueFrom(const fileName& engineState);
+
 public:
 
     TypeName("magDEMCloud");
@@ -64,6 +72,9 @@ public:
 
     //- Path of the particle state of a time directory
     static fileName stateFile(const Time& runTime, const word& timeName);
+
+    //- Path of the engine state beside it
+    static fileName engineStateFile(const Time& runTime, const word& timeName);
 
     //- Advance the particles over deltaT in substeps of the DEM time step
     void evolve(scalar deltaT);

@@ -208,6 +208,9 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     kozenyConstant_ = cakeSettings_.kozenyConstant;
 
     velocity_ = characteristicSpeed();
+    column_.continueFiltration(velocity_, lastAnalysisTime_, cake_);
+    tortuosity_ = tortuosityFromCake_ ? cake_.tortuosity : tortuositySetting_;
+    warnIfFieldsRounded();
 
     setPressureBoundaries();
     mesh.setFluxRequired(p_.name());
@@ -466,8 +469,23 @@ void Foam::flowModels::cfd3D::writeRow()
 }
 
 
-void Foam::flowModels::cfd3D::write() const
+void Foam::flowModels::cfd3D::writeState() const
 {
-    column_.write(velocity_);
+    column_.write(velocity_, lastAnalysisTime_, cake_);
     table_.flush();
+}
+
+
+void Foam::flowModels::cfd3D::warnIfFieldsRounded() const
+{
+    // OpenFOAM writes U, p, phi and fluidFraction with writePrecision
+    // digits in ascii: a restart then continues from rounded fields
+    const Time& runTime = mesh_.time();
+    if (runTime.writeFormat() == IOstream::ASCII && IOstream::defaultPrecision() < 17)
+    {
+        Info<< "cfd3D: writeFormat ascii with writePrecision " << IOstream::defaultPrecision()
+            << ": a run continued from a written time starts from fields rounded to"
+            << " that many digits and is not the uninterrupted run to the last bit;"
+            << " writePrecision 17 (or writeFormat binary) makes it exact" << endl;
+    }
 }

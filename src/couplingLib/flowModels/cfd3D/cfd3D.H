@@ -60,8 +60,12 @@ Usage
     Fields: 0/U (interstitial velocity) and 0/p (kinematic pressure, with
     type fixedValue at topPatch and filterMediumPressure at mediumPatch).
     Written: U, p, phi, fluidFraction, dragCoefficient (Kd), particleVelocity,
-    and <time>/uniform/cfd3D (liquid surface, filtrate volume). A restart
-    reads U, p, phi and fluidFraction (the d(eps)/dt of its first step).
+    and <time>/uniform/cfd3D (liquid surface, filtrate volume and velocity,
+    the last cake analysis). A restart reads U, p, phi and fluidFraction
+    (the d(eps)/dt of its first step) and uniform/cfd3D; it is the
+    uninterrupted run to the last bit when the fields are written with all
+    digits (writePrecision 17 or writeFormat binary; the log says so
+    otherwise).
     DebugSwitches { cfd3D 1; } prints the largest particle drag of each step.
 
 SourceFiles
@@ -185,6 +189,9 @@ class cfd3D
 
         void writeRow();
 
+        //- A note in the log when the written fields are rounded
+        void warnIfFieldsRounded() const;
+
 public:
 
     TypeName("cfd3D");
@@ -202,7 +209,13 @@ public:
 
     bool finished() const override { return finished_; }
 
-    void write() const override;
+    scalar filtrateVelocity() const override { return velocity_; }
+
+protected:
+
+    //- uniform/cfd3D: the column, v and the last analysis (the fields are
+    //  OpenFOAM's)
+    void writeState() const override;
 };
 
 } // End namespace flowModels

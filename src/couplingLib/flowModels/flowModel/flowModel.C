@@ -74,6 +74,13 @@ void Foam::flowModel::writeCostRow()
 }
 
 
+void Foam::flowModel::write() const
+{
+    writeState();
+    costTable_.flush();
+}
+
+
 void Foam::flowModel::reportCost() const
 {
     Info<< "Wall time of the coupling steps (" << type() << "): ";

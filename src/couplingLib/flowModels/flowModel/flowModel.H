@@ -18,6 +18,12 @@ Description
     postProcessing/<model>/<startTime>/timing.dat; reportCost() prints
     the split at the end of the run.
 
+    Restart: a model keeps what determines its next steps (the liquid
+    column, the last cake analysis and its time, the filtrate velocity) in
+    <time>/uniform/<model> with all digits and continues from it, so that
+    a continued run is the uninterrupted one to the last bit
+    (doc/userGuide/magDEMProperties.md, "Restart").
+
 Usage
     \verbatim
     flowModel   none;
@@ -48,7 +54,7 @@ class flowModel
 {
     label demStage_;
     const word startTimeName_;
-    caseTable costTable_;
+    mutable caseTable costTable_;
 
     //- One row of timing.dat: the cumulated wall time of every stage
     void writeCostRow();
@@ -106,8 +112,18 @@ public:
     //- True when the run has nothing left to do (e.g. no liquid left)
     virtual bool finished() const { return false; }
 
-    //- Write the model's state for the current time (restart, tables)
-    virtual void write() const {}
+    //- Superficial filtrate velocity of the last step [m/s] (a continued
+    //  run: of the written state), the deposit's reference speed
+    virtual scalar filtrateVelocity() const { return characteristicSpeed(); }
+
+    //- Write the model's state for the current time and put its tables
+    //  onto the disk
+    void write() const;
+
+protected:
+
+    //- The model's state for a restart, in <time>/uniform/<model>
+    virtual void writeState() const {}
 };
 
 } // End namespace Foam

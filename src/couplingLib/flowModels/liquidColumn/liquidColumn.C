@@ -26,9 +26,9 @@ Foam::liquidColumn::liquidColumn
     );
     if (stateIO.typeHeaderOk<IOdictionary>(true))
     {
-        const IOdictionary state(stateIO);
-        surfaceHeight_ = state.get<scalar>("liquidSurface");
-        filtrateVolume_ = state.get<scalar>("filtrateVolume");
+        startState_ = IOdictionary(stateIO);
+        surfaceHeight_ = startState_.get<scalar>("liquidSurface");
+        filtrateVolume_ = startState_.get<scalar>("filtrateVolume");
         Info<< stateName_ << ": continuing with the liquid surface at " << surfaceHeight_
             << " m and filtrate volume " << filtrateVolume_ << " m^3" << endl;
     }
@@ -58,7 +58,31 @@ bool Foam::liquidColumn::reachesWithin
 }
 
 
-void Foam::liquidColumn::write(scalar velocity, const dictionary& modelEntries) const
+void Foam::liquidColumn::continueFiltration
+(
+    scalar& velocity,
+    scalar& analysisTime,
+    cakeState& cake
+) const
+{
+    if (startState_.empty()) return;
+    velocity = startState_.getOrDefault<scalar>("filtrateVelocity", velocity);
+    if (!readAnalysisState(startState_, analysisTime, cake))
+    {
+        Info<< stateName_ << ": the start state has no cake analysis (written by an older"
+            << " version): the cake is analysed again at the first step, so the run is not"
+            << " the uninterrupted one to the last bit" << endl;
+    }
+}
+
+
+void Foam::liquidColumn::write
+(
+    scalar velocity,
+    scalar analysisTime,
+    const cakeState& cake,
+    const dictionary& modelEntries
+) const
 {
     IOdictionary state
     (
@@ -71,6 +95,7 @@ void Foam::liquidColumn::write(scalar velocity, const dictionary& modelEntries) 
     state.add("liquidSurface", surfaceHeight_);
     state.add("filtrateVolume", filtrateVolume_);
     state.add("filtrateVelocity", velocity);
+    addAnalysisState(state, analysisTime, cake);
     state.merge(modelEntries);
     // all digits: a restart continues from exactly this surface and volume
     const unsigned precision = IOstream::defaultPrecision();

@@ -20,9 +20,11 @@ Description
       one step's descent above the deposit and never pushes on it. Within
       two steps of it the flow models analyse the cake every step.
 
-    Restart: the surface and the filtrate volume are read from
-    <startTime>/uniform/<model> when present, and written there with all
-    digits at every write time (with the filtrate velocity of the step).
+    Restart: the surface, the filtrate volume, the filtrate velocity of
+    the step and the model's last cake analysis (with its time) are written
+    to <time>/uniform/<model> with all digits at every write time, and read
+    from <startTime>/uniform/<model> when present: the continued run takes
+    the same steps as the uninterrupted one.
 
 SourceFiles
     liquidColumn.C
@@ -48,6 +50,7 @@ class liquidColumn
     scalar filterArea_;          // m^2
     scalar surfaceHeight_;       // m
     scalar filtrateVolume_;      // m^3
+    dictionary startState_;      // uniform/<stateName_> of the start time (empty: none)
 
 public:
 
@@ -75,9 +78,24 @@ public:
         return reachesWithin(cake, velocity, deltaT);
     }
 
-    //- The state of the current time in uniform/<stateName>, with the
-    //  model's own entries (e.g. the settings that produced it)
-    void write(scalar velocity, const dictionary& modelEntries = dictionary::null) const;
+    //- The state of the current time in uniform/<stateName>: the column,
+    //  the filtrate velocity and the last cake analysis at analysisTime,
+    //  with the model's own entries (e.g. the settings that produced it)
+    void write
+    (
+        scalar velocity,
+        scalar analysisTime,
+        const cakeState& cake,
+        const dictionary& modelEntries = dictionary::null
+    ) const;
+
+    //- uniform/<stateName> of the start time (empty for a new run)
+    const dictionary& startState() const { return startState_; }
+
+    //- A continued run: the filtrate velocity and the last analysis of the
+    //  start state (one of an older version without the analysis: the cake
+    //  is analysed again at the first step, as the log says)
+    void continueFiltration(scalar& velocity, scalar& analysisTime, cakeState& cake) const;
 };
 
 } // End namespace Foam

@@ -75,6 +75,12 @@ Foam::flowModels::ruth1D::ruth1D(const fvMesh& mesh, const dictionary& dict)
         dict.subOrEmptyDict("material"), "viscosity", 1e-7, 1e3, 1e-3
     );
     velocity_ = characteristicSpeed();
+    column_.continueFiltration(velocity_, lastAnalysisTime_, cake_);
+    if (column_.startState().found("layerPorosity"))
+    {
+        const scalarList eps(column_.startState().get<scalarList>("layerPorosity"));
+        layerPorosity_.assign(eps.begin(), eps.end());
+    }
 
     table_.open(mesh.time(), fileName("ruth1D")/mesh.time().timeName(), "filtration.dat");
     // the header is the last comment line
@@ -220,10 +226,15 @@ void Foam::flowModels::ruth1D::writeRow(const magDEMCloud& cloud)
 }
 
 
-void Foam::flowModels::ruth1D::write() const
+void Foam::flowModels::ruth1D::writeState() const
 {
-    dictionary settings;
-    settings.add("loading", loadingName());
-    column_.write(velocity_, settings);
+    dictionary entries;
+    entries.add("loading", loadingName());
+    if (consistentLoading_)
+    {
+        // eps_k of the last analysis: the drag until the next one (F3c)
+        entries.add("layerPorosity", scalarList(layerPorosity_.begin(), layerPorosity_.end()));
+    }
+    column_.write(velocity_, lastAnalysisTime_, cake_, entries);
     table_.flush();
 }

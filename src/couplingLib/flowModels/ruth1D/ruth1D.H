@@ -123,7 +123,13 @@ public:
 
     bool finished() const override { return finished_; }
 
-    void write() const override;
+    scalar filtrateVelocity() const override { return velocity_; }
+
+protected:
+
+    //- uniform/ruth1D: the column, v, the last analysis, the loading (and
+    //  its layer porosities)
+    void writeState() const override;
 };
 
 } // End namespace flowModels

@@ -137,7 +137,6 @@ void Foam::functionObjects::cakeAnalysis::appendRows
         profileTable_
             << t << ' ' << grid.lo.z() + (k + 0.5)*grid.edge.z() << ' ' << meshProfile[k] << nl;
     }
-    profileTable_.flush();
     forAll(cake.layerPorosity, k)
     {
         // the centre of the layer below h_c (C25)
@@ -145,7 +144,6 @@ void Foam::functionObjects::cakeAnalysis::appendRows
         const scalar z = cake.grid.lo.z() + 0.5*(k*l + min((k + 1)*l, cake.height));
         depositProfileTable_ << t << ' ' << z << ' ' << cake.layerPorosity[k] << nl;
     }
-    depositProfileTable_.flush();
     forAll(groups.histogram, size)
     {
         if (groups.histogram[size] > 0)
@@ -153,7 +151,6 @@ void Foam::functionObjects::cakeAnalysis::appendRows
             sizeTable_ << t << ' ' << size << ' ' << groups.histogram[size] << nl;
         }
     }
-    sizeTable_.flush();
 }
 
 
@@ -241,5 +238,10 @@ bool Foam::functionObjects::cakeAnalysis::write()
 {
     porosity_.instance() = time_.timeName();
     porosity_.write();
+    // the rows so far onto the disk (each row reached the file whole)
+    for (caseTable* table : {&cakeTable_, &profileTable_, &depositProfileTable_, &sizeTable_})
+    {
+        table->flush();
+    }
     return true;
 }
