@@ -48,6 +48,14 @@ cd ..
 exactRestart ruth1D 0.0007 0.0014 ruth1D filtration.dat
 rm -rf case
 
+# loading consistent: the drag of each layer's porosity of the last analysis
+shortCase ruth1D/classicalFiltration 0.0006
+setEntry constant/magDEMProperties ruth1DProps/loading consistent
+setEntry constant/magDEMProperties ruth1DProps/analysisInterval 2e-4
+cd ..
+exactRestart ruth1DConsistent 0.0003 0.0006 ruth1D filtration.dat
+rm -rf case
+
 # the cake analysis every 5 steps: the restart at 12 steps continues its cadence
 shortCase ruth1D/magneticRegime 0.024
 cd ..

@@ -76,7 +76,13 @@ void Foam::flowModel::writeCostRow()
 
 void Foam::flowModel::write() const
 {
+    // All digits, whatever writePrecision: a restart continues from exactly
+    // this state. Set while the state is made: a dictionary entry of a
+    // list takes the precision when it is added.
+    const unsigned precision = IOstream::defaultPrecision();
+    IOstream::defaultPrecision(17);
     writeState();
+    IOstream::defaultPrecision(precision);
     costTable_.flush();
 }
 

@@ -97,9 +97,5 @@ void Foam::liquidColumn::write
     state.add("filtrateVelocity", velocity);
     addAnalysisState(state, analysisTime, cake);
     state.merge(modelEntries);
-    // all digits: a restart continues from exactly this surface and volume
-    const unsigned precision = IOstream::defaultPrecision();
-    IOstream::defaultPrecision(17);
     state.regIOobject::write();
-    IOstream::defaultPrecision(precision);
 }

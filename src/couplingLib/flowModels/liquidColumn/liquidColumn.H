@@ -80,7 +80,8 @@ public:
 
     //- The state of the current time in uniform/<stateName>: the column,
     //  the filtrate velocity and the last cake analysis at analysisTime,
-    //  with the model's own entries (e.g. the settings that produced it)
+    //  with the model's own entries (e.g. the settings that produced it);
+    //  as many digits as IOstream::defaultPrecision (flowModel::write: 17)
     void write
     (
         scalar velocity,

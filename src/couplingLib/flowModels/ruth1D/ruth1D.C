@@ -81,6 +81,11 @@ Foam::flowModels::ruth1D::ruth1D(const fvMesh& mesh, const dictionary& dict)
         const scalarList eps(column_.startState().get<scalarList>("layerPorosity"));
         layerPorosity_.assign(eps.begin(), eps.end());
     }
+    if (consistentLoading_ && layerPorosity_.empty())
+    {
+        // no eps_k in the start state (one of loading source): analyse first
+        lastAnalysisTime_ = -GREAT;
+    }
 
     table_.open(mesh.time(), fileName("ruth1D")/mesh.time().timeName(), "filtration.dat");
     // the header is the last comment line
