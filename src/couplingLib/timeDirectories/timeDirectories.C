@@ -35,6 +35,7 @@ void Foam::timeDirectories::removeIncomplete(const argList& args)
 {
     // the clock does not exist yet: its controlDict read as a dictionary
     IFstream controlFile(args.rootPath()/args.globalCaseName()/"system"/Time::controlDictName);
+    if (!controlFile.good()) return;  // the clock reports it
     if (dictionary(controlFile).getOrDefault<word>("startFrom", "latestTime") != "latestTime")
     {
         return;

@@ -1,8 +1,11 @@
 #include "magDEM/io/VtkWriter.hpp"
 
+#include "magDEM/io/AtomicFile.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 namespace magDEM {
@@ -86,18 +89,14 @@ void VtkSeriesWriter::resume(double t)
 
 void VtkSeriesWriter::writeSeriesIndex() const
 {
-    const std::string path = directory_ + "/" + stem_ + ".vtp.series";
-    const std::string temporary = path + ".tmp";
-    {
-        std::ofstream os(temporary);
-        os << std::setprecision(12) << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
-        for (std::size_t k = 0; k < frames_.size(); ++k)
-            os << "    { \"name\" : \"" << frames_[k].first << "\", \"time\" : " << frames_[k].second
-               << " }" << (k + 1 < frames_.size() ? "," : "") << "\n";
-        os << "  ]\n}\n";
-        if (!os) throw std::runtime_error("cannot write '" + temporary + "'");
-    }
-    std::filesystem::rename(temporary, path); // never leaves a half-written index
+    std::ostringstream os;
+    os << std::setprecision(12) << "{\n  \"file-series-version\" : \"1.0\",\n  \"files\" : [\n";
+    for (std::size_t k = 0; k < frames_.size(); ++k)
+        os << "    { \"name\" : \"" << frames_[k].first << "\", \"time\" : " << frames_[k].second
+           << " }" << (k + 1 < frames_.size() ? "," : "") << "\n";
+    os << "  ]\n}\n";
+    // never leaves a half-written index
+    writeFileAtomically(directory_ + "/" + stem_ + ".vtp.series", os.str());
 }
 
 } // namespace magDEM
