@@ -94,6 +94,7 @@ def plot_cake_against_field(loadings, path):
         ax.set_ylabel(label)
         ax.legend(fontsize=8)
         ax.grid(alpha=0.3)
+    axes[2].set_yscale("log")  # r_c spans orders of magnitude over B
     notes = [f"{loading}: {seeds_note(fields)}" for loading, (fields, _) in loadings.items()]
     fig.suptitle("; ".join([ERROR_BARS] + notes), fontsize=9)
     save_figure(fig, path)
