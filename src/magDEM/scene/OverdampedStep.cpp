@@ -196,10 +196,7 @@ void Simulation::acceptOverdampedStep(double dt)
     timeStep_ = dt;
     time_ += dt;
     ++steps_;
-    if (steps_ % settings_.integration.slowInterval == 0)
-        refreshSlowCadence();
-    else if (neighbours_->needsRebuild(particles_))
-        neighbours_->build(particles_, settings_.domain);
+    keepNeighboursCurrent();
     checkStability();
 }
 

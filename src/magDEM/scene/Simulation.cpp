@@ -252,15 +252,20 @@ void Simulation::step()
     settings_.domain.hi.z() += surfaceVelocity_ * dt;
     wrapPositions();
     ++steps_;
-    if (steps_ % settings_.integration.slowInterval == 0)
-        refreshSlowCadence();
-    else if (neighbours_->needsRebuild(particles_))
-        neighbours_->build(particles_, settings_.domain);
+    keepNeighboursCurrent();
     computeForces();
     integrator_->endStep(particles_, drag_, dt);
     if (integrator_->movesPositionsAtEnd()) wrapPositions();
     time_ += dt;
     checkStability();
+}
+
+void Simulation::keepNeighboursCurrent()
+{
+    if (steps_ % settings_.integration.slowInterval == 0)
+        refreshSlowCadence();
+    else if (neighbours_->needsRebuild(particles_))
+        neighbours_->build(particles_, settings_.domain);
 }
 
 void Simulation::wrapPositions()

@@ -102,6 +102,9 @@ private:
     // and, with rotation, adds the wall's torque to `torque`.
     Vec3 wallForceOn(Index i, Vec3& filterHistory, Vec3& torque) const;
     void wrapPositions();
+    // After a step: the slow cadence (spatial sort and rebuild) every
+    // slowInterval steps, else a rebuild when the list may miss a pair.
+    void keepNeighboursCurrent();
     void refreshSlowCadence();
     void permuteStorage(const std::vector<Index>& order); // every per-particle array
     void checkStateFits(const State& state) const;
