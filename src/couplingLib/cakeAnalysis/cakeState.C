@@ -87,6 +87,21 @@ magDEM::DepositCakeSettings Foam::readCakeSettings
 }
 
 
+Foam::dictionary Foam::cakeSettingsDict(const magDEM::DepositCakeSettings& s)
+{
+    dictionary d;
+    d.add("kozenyConstant", s.kozenyConstant);
+    d.add("voxelDiameters", s.voxelDiameters);
+    d.add("bulkMarginDiameters", s.bulkMarginDiameters);
+    d.add("fluidVoxelPorosity", s.fluidPorosity);
+    d.add("resistanceLayerDiameters", s.resistanceLayerDiameters);
+    d.add("depositSpeedFraction", s.deposit.speedFraction);
+    d.add("contactTolerance", s.deposit.contactTolerance);
+    d.add("resistanceTortuosity", word(magDEM::tortuosityRuleName(s.resistanceTortuosity)));
+    return d;
+}
+
+
 Foam::scalar Foam::depositReferenceSpeed
 (
     scalar filtrateVelocity,

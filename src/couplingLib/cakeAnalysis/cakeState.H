@@ -86,6 +86,9 @@ magDEM::DepositCakeSettings readCakeSettings
     const magDEM::DepositCakeSettings& defaults = {}
 );
 
+//- The settings as cakeAnalysisProps, every entry readCakeSettings reads
+dictionary cakeSettingsDict(const magDEM::DepositCakeSettings& s);
+
 //- v_ref of (C21): the filtrate velocity, or without flow (0) the Stokes
 //  settling velocity |rho_s - rho_l| |g| d_32^2 / (18 eta) of the beads
 scalar depositReferenceSpeed

@@ -337,6 +337,28 @@ magDEM::SceneSettings Foam::magDEMInput::readSceneSettings
 }
 
 
+magDEM::InsertionSettings Foam::magDEMInput::readInsertionSettings
+(
+    const dictionary& dict,
+    const magDEM::SceneSettings& settings
+)
+{
+    magDEM::InsertionSettings in;
+    in.diameter = checkedScalar(dict, "diameter", 1e-9, 1.0);
+    in.diameterSpread = checkedScalar(dict, "diameterSpread", 0.0, 0.99, 0.0);
+    in.solidDensity = settings.solidDensity;
+    in.count = checkedLabel(dict, "count", 0, labelMax, 0);
+    if (in.count == 0)
+    {
+        in.solidFraction = checkedScalar(dict, "solidFraction", 1e-9, 0.38);
+    }
+    in.seed = checkedLabel(dict, "seed", 0, labelMax, 1);
+    in.zMin = checkedScalar(dict, "zMin", -great, great, settings.domain.lo.z());
+    in.zMax = checkedScalar(dict, "zMax", -great, great, settings.domain.hi.z());
+    return in;
+}
+
+
 namespace
 {
 
@@ -365,19 +387,8 @@ magDEM::Particles createParticles
             );
             return p;
         }
-        magDEM::InsertionSettings in;
-        in.diameter = checkedScalar(dict, "diameter", 1e-9, 1.0);
-        in.diameterSpread = checkedScalar(dict, "diameterSpread", 0.0, 0.99, 0.0);
-        in.solidDensity = settings.solidDensity;
-        in.count = checkedLabel(dict, "count", 0, labelMax, 0);
-        if (in.count == 0)
-        {
-            in.solidFraction = checkedScalar(dict, "solidFraction", 1e-9, 0.38);
-        }
-        in.seed = checkedLabel(dict, "seed", 0, labelMax, 1);
-        in.zMin = checkedScalar(dict, "zMin", -great, great, settings.domain.lo.z());
-        in.zMax = checkedScalar(dict, "zMax", -great, great, settings.domain.hi.z());
-        magDEM::Particles p = magDEM::insertRandom(settings.domain, in);
+        magDEM::Particles p =
+            magDEM::insertRandom(settings.domain, readInsertionSettings(dict, settings));
         magDEM::checkInitialParticles
         (
             p, settings,

@@ -36,6 +36,7 @@ SourceFiles
 
 #include "magDEM/scene/SceneSettings.hpp"
 #include "magDEM/core/Particles.hpp"
+#include "magDEM/scene/Insertion.hpp"
 
 namespace Foam
 {
@@ -44,6 +45,13 @@ namespace magDEMInput
 
 //- Scene settings from the dictionary and the mesh bounds
 magDEM::SceneSettings readSceneSettings(const dictionary& dict, const fvMesh& mesh);
+
+//- The random insertion of dictionary particles
+magDEM::InsertionSettings readInsertionSettings
+(
+    const dictionary& dict,
+    const magDEM::SceneSettings& settings
+);
 
 //- Initial particles: random insertion or a file (relative to the case)
 magDEM::Particles readInitialParticles

@@ -253,6 +253,27 @@ Foam::scalar Foam::flowModels::cfd3D::characteristicSpeed() const
 }
 
 
+void Foam::flowModels::cfd3D::writeSettings(dictionary& dict) const
+{
+    flowModel::writeSettings(dict);
+    dictionary props;
+    props.add("pressureDifference", pressureDifference_);
+    props.add("mediumResistance", mediumResistance_);
+    props.add("nCorrectors", nCorrectors_);
+    props.add("smoothing", word(smoothing_ ? "diffusion" : "none"));
+    props.add("smoothingLength", smoothingLength_);
+    if (tortuosityFromCake_) props.add("tortuosity", word("cakeAnalysis"));
+    else props.add("tortuosity", tortuositySetting_);
+    props.add("liquidSurface", word(column_.descending() ? "descending" : "fixed"));
+    props.add("minFluidFraction", minFluidFraction_);
+    props.add("analysisInterval", analysisInterval_);
+    props.add("mediumPatch", mesh_.boundaryMesh()[mediumPatch_].name());
+    props.add("topPatch", mesh_.boundaryMesh()[topPatch_].name());
+    dict.add("cfd3DProps", props);
+    dict.add("cakeAnalysisProps", cakeSettingsDict(cakeSettings_));
+}
+
+
 void Foam::flowModels::cfd3D::setPressureBoundaries()
 {
     auto& pb = p_.boundaryFieldRef();

@@ -198,6 +198,8 @@ public:
 
     cfd3D(const fvMesh& mesh, const dictionary& dict);
 
+    void writeSettings(dictionary& dict) const override;
+
     //- dp/(eta R_m): the clean-medium filtrate velocity
     scalar characteristicSpeed() const override;
 

@@ -44,6 +44,12 @@ Foam::autoPtr<Foam::flowModel> Foam::flowModel::New
 }
 
 
+void Foam::flowModel::writeSettings(dictionary& dict) const
+{
+    dict.add("flowModel", type());
+}
+
+
 void Foam::flowModel::advance(magDEMCloud& cloud, scalar deltaT)
 {
     evolve(cloud, deltaT);

@@ -116,6 +116,10 @@ public:
     //  run: of the written state), the deposit's reference speed
     virtual scalar filtrateVelocity() const { return characteristicSpeed(); }
 
+    //- The model's settings as used (flowModel, its props, defaults
+    //  included), added to dict
+    virtual void writeSettings(dictionary& dict) const;
+
     //- Write the model's state for the current time and put its tables
     //  onto the disk
     void write() const;

@@ -114,6 +114,19 @@ Foam::flowModels::ruth1D::ruth1D(const fvMesh& mesh, const dictionary& dict)
 }
 
 
+void Foam::flowModels::ruth1D::writeSettings(dictionary& dict) const
+{
+    flowModel::writeSettings(dict);
+    dictionary props;
+    props.add("pressureDifference", pressureDifference_);
+    props.add("mediumResistance", mediumResistance_);
+    props.add("analysisInterval", analysisInterval_);
+    props.add("loading", loadingName());
+    dict.add("ruth1DProps", props);
+    dict.add("cakeAnalysisProps", cakeSettingsDict(cakeSettings_));
+}
+
+
 Foam::word Foam::flowModels::ruth1D::loadingName() const
 {
     return consistentLoading_ ? "consistent" : "source";

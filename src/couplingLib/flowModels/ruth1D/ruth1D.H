@@ -125,6 +125,8 @@ public:
 
     scalar filtrateVelocity() const override { return velocity_; }
 
+    void writeSettings(dictionary& dict) const override;
+
 protected:
 
     //- uniform/ruth1D: the column, v, the last analysis, the loading (and

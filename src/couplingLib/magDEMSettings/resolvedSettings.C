@@ -1,0 +1,190 @@
+#include "resolvedSettings.H"
+#include "readMagDEMSettings.H"
+#include "flowModel.H"
+#include "OStringStream.H"
+#include "Switch.H"
+#include "Tuple2.H"
+
+namespace
+{
+
+using namespace Foam;
+
+vector toVector(const magDEM::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
+
+wordList forceModels(const magDEM::ModelSelection& m)
+{
+    const std::pair<bool, const char*> models[] =
+    {
+        {m.gravity, "gravity"}, {m.drag, "drag"}, {m.magneticGradient, "magneticGradient"},
+        {m.vanDerWaals, "vanDerWaals"}, {m.doubleLayer, "doubleLayer"}, {m.dipole, "dipole"},
+        {m.contact, "contact"}
+    };
+    DynamicList<word> chosen;
+    for (const auto& [on, name] : models)
+    {
+        if (on) chosen.append(name);
+    }
+    return wordList(chosen);
+}
+
+void addMaterial(dictionary& d, const magDEM::SceneSettings& s)
+{
+    dictionary material;
+    material.add("solidDensity", s.solidDensity);
+    material.add("liquidDensity", s.liquidDensity);
+    material.add("viscosity", s.viscosity);
+    d.add("material", material);
+    d.add("gravity", toVector(s.gravity));
+}
+
+void addField(dictionary& d, const magDEM::SceneSettings& s)
+{
+    dictionary field;
+    field.add("B", s.field.fluxDensity);
+    field.add("gradB", s.field.gradient);
+    field.add("direction", toVector(s.field.direction));
+    d.add("magneticField", field);
+
+    dictionary mag;
+    mag.add("law", word(s.magnetisationLaw));
+    mag.add("saturation", s.magnetisation.langevin.saturation);
+    mag.add("initialSusceptibility", s.magnetisation.langevin.initialSusceptibility);
+    if (s.magnetisationLaw == "tabulated")
+    {
+        const auto& t = s.magnetisation.tabulated;
+        List<Tuple2<scalar, scalar>> table;
+        for (const auto& point : t.points) table.append({point.B, point.M});
+        mag.add("table", table);
+        mag.add("extrapolation", word(t.constantAbove ? "constant" : "none"));
+    }
+    mag.add("dipoleFraction", s.dipoleMagnetisationFraction);
+    d.add("magnetisation", mag);
+}
+
+void addPairLaws(dictionary& d, const magDEM::SceneSettings& s)
+{
+    dictionary vdw;
+    vdw.add("hamaker", s.vanDerWaals.hamaker);
+    vdw.add("minimumGap", s.vanDerWaals.minimumGap);
+    d.add("vanDerWaalsProps", vdw);
+
+    const auto& p = s.doubleLayer;
+    dictionary dl;
+    dl.add("zetaPotential", p.zetaPotential);
+    dl.add("ionConcentration", p.ionConcentration);
+    dl.add("valence", label(p.valence));
+    dl.add("relativePermittivity", p.relativePermittivity);
+    dl.add("temperature", p.temperature);
+    d.add("doubleLayerProps", dl);
+}
+
+void addContact(dictionary& d, const magDEM::SceneSettings& s)
+{
+    const auto& k = s.contact;
+    const bool youngs = k.stiffness == magDEM::Contact::Stiffness::youngsModulus;
+    dictionary c;
+    c.add("stiffness", word(youngs ? "youngsModulus" : "forceScale"));
+    c.add("forceScale", k.forceScale);
+    c.add("allowedOverlapFraction", k.allowedOverlapFraction);
+    c.add("dampingCoefficient", k.dampingCoefficient);
+    c.add("youngsModulus", k.youngsModulus);
+    c.add("poissonRatio", k.poissonRatio);
+    c.add("restitution", k.restitution);
+    c.add("muStatic", k.muStatic);
+    c.add("muDynamic", k.muDynamic);
+    c.add("rotation", Switch(s.rotation));
+    d.add("contactProps", c);
+}
+
+void addNumerics(dictionary& d, const magDEM::Simulation& sim)
+{
+    const magDEM::SceneSettings& s = sim.settings();
+    dictionary nb;
+    nb.add("cutoffDiameters", s.neighbours.cutoffDiameters);
+    nb.add("skinDiameters", s.neighbours.skinDiameters);
+    d.add("neighbourSearch", nb);
+
+    const auto& i = s.integration;
+    dictionary in;
+    in.add("integrator", word(i.integrator));
+    in.add("timeStep", sim.stepBound());
+    in.add("timeStepFactor", i.timeStepFactor);
+    in.add("slowInterval", label(i.slowInterval));
+    in.add("gapStepFraction", i.gapStepFraction);
+    in.add("threads", label(s.threads));
+    d.add("integration", in);
+
+    dictionary w;
+    w.add("filterMedium", Switch(s.walls.filterMedium));
+    w.add("liquidSurface", Switch(s.walls.liquidSurface));
+    w.add("filterMediumSliding", Switch(s.walls.filterMediumSliding));
+    d.add("walls", w);
+}
+
+// particles: a file as given; a random insertion with its defaults
+dictionary particles(const dictionary& input, const magDEM::SceneSettings& s)
+{
+    const dictionary& given = input.subDict("particles");
+    dictionary p;
+    p.add("frozen", given.getOrDefault<Switch>("frozen", false));
+    if (given.getOrDefault<word>("insertion", "random") == "file")
+    {
+        p.add("insertion", word("file"));
+        p.add("file", given.get<fileName>("file"));
+        return p;
+    }
+    const magDEM::InsertionSettings in = magDEMInput::readInsertionSettings(given, s);
+    p.add("insertion", word("random"));
+    p.add("diameter", in.diameter);
+    p.add("diameterSpread", in.diameterSpread);
+    if (in.count > 0) p.add("count", label(in.count));
+    else p.add("solidFraction", in.solidFraction);
+    p.add("seed", label(in.seed));
+    p.add("zMin", in.zMin);
+    p.add("zMax", in.zMax);
+    return p;
+}
+
+} // End anonymous namespace
+
+
+Foam::dictionary Foam::magDEMInput::resolvedSettings
+(
+    const dictionary& input,
+    const magDEM::Simulation& sim,
+    const flowModel& flow
+)
+{
+    const magDEM::SceneSettings& s = sim.settings();
+    dictionary d;
+    flow.writeSettings(d);
+    d.add("forceModels", forceModels(s.models));
+    addMaterial(d, s);
+    addField(d, s);
+    addPairLaws(d, s);
+    addContact(d, s);
+    addNumerics(d, sim);
+    d.add("particles", particles(input, s));
+    return d;
+}
+
+
+std::string Foam::magDEMInput::oneLine(const dictionary& dict)
+{
+    OStringStream os;
+    os.precision(10);
+    dict.write(os, false);
+    std::string text(os.str());
+    std::string line;
+    bool blank = true;
+    for (const char c : text)
+    {
+        const bool space = std::isspace(static_cast<unsigned char>(c));
+        if (space && !blank) line += ' ';
+        if (!space) line += c;
+        blank = space;
+    }
+    if (!line.empty() && line.back() == ' ') line.pop_back();
+    return line;
+}
