@@ -12,6 +12,12 @@ Description
     own start time, whose rows supersede the older table's from then on
     (tutorials/tools/postProcessingTables.py).
 
+    Provenance: every table begins with the comment lines
+        # magFiltFoam revision <revision of the source>
+        # settings <the resolved settings of the run on one line>
+    given once per run by setProvenance (magDEMCloud); the rows wait in
+    memory until then.
+
 SourceFiles
     caseTable.C
 
@@ -32,11 +38,22 @@ class caseTable
     fileName path_;
     OStringStream pending_;     // the row being written
     bool open_ = false;
+    bool headed_ = false;       // the provenance lines written
 
-    //- Write the complete rows of pending_ in one call
+    //- The provenance lines of the run; empty until given
+    static std::string provenance_;
+
+    //- Write text whole to the file
+    void writeText(const std::string& text);
+
+    //- Write the complete rows of pending_ in one call, once the
+    //  provenance lines are written
     void writeCompleteRows();
 
 public:
+
+    //- The provenance lines of every table of the run
+    static void setProvenance(const word& revision, const std::string& settings);
 
     caseTable() = default;
     caseTable(const caseTable&) = delete;

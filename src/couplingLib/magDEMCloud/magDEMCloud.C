@@ -1,6 +1,9 @@
 #include "magDEMCloud.H"
 #include "flowModel.H"
 #include "readMagDEMSettings.H"
+#include "resolvedSettings.H"
+#include "revision.H"
+#include "caseTable.H"
 #include "Time.H"
 #include "Switch.H"
 
@@ -132,6 +135,7 @@ Foam::magDEMCloud::magDEMCloud
     });
 
     if (continuing) continueFrom(engineStateFile(mesh.time(), mesh.time().timeName()));
+    recordSettings(dict, flow);
     voxels_ = std::make_unique<meshVoxels>(mesh, simulation_->domain());
 
     const auto& sim = *simulation_;
@@ -147,6 +151,17 @@ Foam::magDEMCloud::magDEMCloud
         << ", time step " << sim.timeStep() << " s, contact force scale "
         << sim.settings().contact.forceScale << " N" << nl
         << audit.str().c_str() << endl;
+}
+
+
+void Foam::magDEMCloud::recordSettings(const dictionary& dict, const flowModel& flow) const
+{
+    const dictionary settings(magDEMInput::resolvedSettings(dict, *simulation_, flow));
+    const word revision(magFiltFoamRevision());
+    Info<< "magDEM settings (resolved, defaults included), revision " << revision << ":" << nl;
+    settings.write(Info, false);
+    Info<< endl;
+    caseTable::setProvenance(revision, magDEMInput::oneLine(settings));
 }
 
 

@@ -62,6 +62,10 @@ class magDEMCloud
     //  one (an older version's) the particles alone at the start time
     void continueFrom(const fileName& engineState);
 
+    //- The resolved settings of the run to the log and to every table
+    //  (caseTable provenance)
+    void recordSettings(const dictionary& dict, const flowModel& flow) const;
+
 public:
 
     TypeName("magDEMCloud");
