@@ -78,7 +78,8 @@ class LoadingSummaryOfSyntheticRuns(unittest.TestCase):
                 for seed, (values, onset, end) in enumerate(seeds, start=1):
                     run = os.path.join(cls.tmp.name, "runs", loading, f"B_{B:g}", f"seed_{seed}")
                     restart = 3e-3 if (loading, B, seed) == ("consistent", 0.0, 2) else None
-                    write_run(run, B, seed, values, onset, end, restart_at=restart)
+                    write_run(run, B, seed, values, onset, end, restart_at=restart,
+                              loading=loading)
         cls.printed = summarise(cls.tmp.name, os.path.join("study", "summary.csv"))
         cls.rows = read_csv(os.path.join(cls.tmp.name, "study", "summary.csv"))
 
@@ -106,6 +107,15 @@ class LoadingSummaryOfSyntheticRuns(unittest.TestCase):
                                            msg=what)
                 end = seeds[0][2]
                 self.assertAlmostEqual(float(row["filtrationTime_s_mean"]), end, delta=1e-9 * end)
+
+    def test_provenance_of_each_loading_in_its_rows(self):
+        """The last columns: the key settings of the loading's first run,
+        without a second `loading` column."""
+        for row in self.rows:
+            self.assertEqual(list(row)[-6:], ["revision", "integrator", "forceScale_N",
+                                              "timeStep_s", "gapStepFraction", "seedList"])
+            self.assertEqual((row["revision"], row["forceScale_N"], row["seedList"]),
+                             ("1a2b3c4-dirty", "2.5e-09", "1 2"))
 
     def test_critical_fields_per_loading(self):
         """From the simulations: the smallest B without a cake in half of the
@@ -137,9 +147,13 @@ class LoadingSummaryOfSyntheticRuns(unittest.TestCase):
             subprocess.run([sys.executable, SWEEP_SUMMARY, f"runs/{loading}", "sweep.csv"],
                            cwd=self.tmp.name, check=True, stdout=subprocess.DEVNULL)
             sweep = read_csv(os.path.join(self.tmp.name, "sweep.csv"))
-            self.assertEqual(list(self.rows[0]), ["loading"] + list(sweep[0]))
+            # the sweep's `loading` (of its provenance) is the first column here
+            self.assertEqual([r["loading"] for r in sweep], [loading] * len(sweep))
+            columns = [c for c in sweep[0] if c != "loading"]
+            self.assertEqual(list(self.rows[0]), ["loading"] + columns)
             self.assertEqual([{k: v for k, v in r.items() if k != "loading"}
-                              for r in self.rows_of(loading)], sweep)
+                              for r in self.rows_of(loading)],
+                             [{k: v for k, v in r.items() if k != "loading"} for r in sweep])
 
     def test_plots_beside_the_summary(self):
         for name in PLOTS:

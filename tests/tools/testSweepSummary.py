@@ -30,6 +30,11 @@ particles {{ diameter 5e-6; seed {seed}; }}
 CAKE_HEADER = ("# time_s cakeHeight_m porosity tortuosity specificResistance_per_m2 E_S meanAgglomerateSize"
                " bulkPorosity bulkSpecificResistance_per_m2 geometricTortuosity depositParticles\n")
 FLOW_HEADER = "# time_s filtrateVelocity_m_per_s filtrateVolume_m3 liquidSurface_m cakeHeight_m\n"
+# the provenance lines of a table (caseTable.H): revision and resolved settings
+PROVENANCE = ("# magFiltFoam revision 1a2b3c4-dirty\n"
+              "# settings flowModel ruth1D;"
+              " ruth1DProps {{ pressureDifference 60000; loading {loading}; }} contactProps {{ forceScale 2.5e-09; }} integration {{ integrator exponentialVerlet;"
+              " timeStep 1e-07; gapStepFraction 0.1; }} particles {{ seed {seed}; }}\n")
 
 
 def write(path, text):
@@ -55,10 +60,10 @@ def write_table(run, name, header, rows, restart_at):
     write(path(restart_at), table_text(header, [r for r in rows if r[0] >= restart_at]))
 
 
-def write_run(run, B, seed, final, onset, end, restart_at=None):
+def write_run(run, B, seed, final, onset, end, restart_at=None, loading="source"):
     """A run whose last analysis (time end) gives the values final (FINAL
     order) and whose cake appears at onset; an earlier analysis gives other
-    values."""
+    values. Its filtration.dat records the provenance of the loading."""
     write(os.path.join(run, "constant", "magDEMProperties"), PROPERTIES.format(B=B, seed=seed))
     early = 0.5 * end
     cake_rows = [(early, 1e-5, 0.9, 1.1, 1e12, 7.0, 2.0, 0.8, 2e12, 1.05, 100.0), (end,) + final]
@@ -67,7 +72,8 @@ def write_run(run, B, seed, final, onset, end, restart_at=None):
         volume = 2e-13 * t / end
         flow_rows.append((t, 0.05, volume, TOP - volume / AREA, final[0] if t >= onset else 0.0))
     write_table(run, "cake/{}/cake.dat", CAKE_HEADER, cake_rows, restart_at)
-    write_table(run, "ruth1D/{}/filtration.dat", FLOW_HEADER, sorted(flow_rows), restart_at)
+    header = PROVENANCE.format(loading=loading, seed=seed) + FLOW_HEADER
+    write_table(run, "ruth1D/{}/filtration.dat", header, sorted(flow_rows), restart_at)
 
 
 FINAL = ("cakeHeight_m", "porosity", "tortuosity", "specificResistance_per_m2", "E_S", "meanAgglomerateSize",
@@ -78,6 +84,9 @@ SEEDS_AT_0 = [
     ((3e-5, 0.44, 1.50, 5e13, math.inf, 40.0, 0.42, 5.3e13, 1.15, 450.0), 1.5e-3, 4e-3),
     ((4e-5, 0.48, 1.60, 6e13, math.inf, 50.0, 0.47, 6.1e13, 1.19, 610.0), 3.8e-3, 4e-3),  # cake only after 90 % of the time
 ]
+SETTINGS = {"revision": "1a2b3c4-dirty", "integrator": "exponentialVerlet", "loading": "source",
+            "forceScale_N": "2.5e-09", "timeStep_s": "1e-07", "gapStepFraction": "0.1",
+            "seedList": "1 2 3"}
 SINGLE_AT_0_1 = ((2.5e-5, 0.46, 1.45, 4.5e13, 1.5, 600.0, 0.45, 4.6e13, 1.1, 380.0), 3.9e-3, 4e-3)
 
 
@@ -101,7 +110,9 @@ class SweepSummaryOfSyntheticRuns(unittest.TestCase):
         subprocess.run([sys.executable, SWEEP_SUMMARY, "runs", "summary.csv"], cwd=cls.tmp.name,
                        check=True, stdout=subprocess.DEVNULL)
         with open(os.path.join(cls.tmp.name, "summary.csv")) as f:
-            cls.rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(f)]
+            cls.texts = list(csv.DictReader(f))
+        cls.rows = [{k: float(v) for k, v in row.items() if k not in SETTINGS}
+                    for row in cls.texts]
 
     @classmethod
     def tearDownClass(cls):
@@ -148,6 +159,12 @@ class SweepSummaryOfSyntheticRuns(unittest.TestCase):
         mean, ci95 = t_interval([s[0][1] for s in SEEDS_AT_0])
         self.assertEqual(table[2].split(" | ")[2], f"{mean:.3f} ± {ci95:.3f}")
         self.assertEqual(table[3].split(" | ")[2], f"{SINGLE_AT_0_1[0][1]:.3f}")
+
+    def test_provenance_of_the_first_run_in_every_row(self):
+        """The last columns: the first run's key settings, the seeds of all."""
+        for row in self.texts:
+            self.assertEqual(list(row)[-len(SETTINGS):], list(SETTINGS))
+            self.assertEqual({k: row[k] for k in SETTINGS}, SETTINGS)
 
     def test_filter_area_and_critical_field(self):
         for row in self.rows:

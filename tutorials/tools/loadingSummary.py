@@ -35,9 +35,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 from matplotlib.lines import Line2D  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from sweepSummary import (ERROR_BARS, add_critical_fields, columns, csv_line,  # noqa: E402
-                          forms_cake, phase_diagram, plot_against_field, plot_seed_curves,
-                          save_figure, seeds_note, sweep)
+from sweepSummary import (ERROR_BARS, PROVENANCE, add_critical_fields,  # noqa: E402
+                          columns, csv_line, forms_cake, phase_diagram, plot_against_field,
+                          plot_seed_curves, provenance_line, save_figure, seeds_note, sweep)
+
+# the provenance columns; the loading is the first column
+SETTINGS = [c for c in PROVENANCE if c != "loading"]
 
 # the style of the k-th loading of the command line
 COLOURS = ("k", "tab:red", "tab:purple", "tab:brown")
@@ -69,12 +72,13 @@ def study(runs, gradient, time=None):
 
 
 def write_summary(path, loadings):
-    """SUMMARY.csv: `loading`, then sweepSummary.py's columns, a row per loading and B."""
+    """SUMMARY.csv: `loading`, then sweepSummary.py's columns, a row per loading
+    and B; last the provenance of each loading's runs (SETTINGS)."""
     with open(path, "w") as f:
-        f.write(",".join(["loading"] + columns()) + "\n")
+        f.write(",".join(["loading"] + columns() + SETTINGS) + "\n")
         for loading, (fields, _) in loadings.items():
             for field in fields:
-                f.write(f"{loading},{csv_line(field['row'])}\n")
+                f.write(f"{loading},{csv_line(field['row'])},{provenance_line(fields, SETTINGS)}\n")
 
 
 def plot_cake_against_field(loadings, path):

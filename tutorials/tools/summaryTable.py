@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The measured table of a sweep's README from its summary.csv: one row per
-flux density (and loading, when the summary has that column:
+flux density (and loading, when the summary's first column is that:
 loadingSummary.py), every value as mean ± the half-width of its 95 %
 confidence interval over the seeds (sweepSummary.py, ensembleStats.py), in
 the units of the header. The resistances are given with two significant digits, the
@@ -59,7 +59,7 @@ def main(path):
     with open(path) as f:
         rows = list(csv.DictReader(f))
     columns = units(rows)
-    loading = rows and "loading" in rows[0]
+    loading = rows and next(iter(rows[0])) == "loading"
     first = "| loading | B [T] | " if loading else "| B [T] | "
     print(first + " | ".join(heading for heading, *_ in columns) + " |")
     print("| --- " * (len(columns) + 1 + bool(loading)) + "|")

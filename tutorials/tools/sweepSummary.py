@@ -51,7 +51,7 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ensembleStats import estimate, fraction  # noqa: E402
-from postProcessingTables import read_table  # noqa: E402
+from postProcessingTables import key_settings, read_table  # noqa: E402
 
 MU0 = 1.25663706212e-6
 # the values of one run that are reported as mean and ci95 over the seeds
@@ -130,6 +130,7 @@ def run_summary(run, time=None):
         "cakeVolumePerFiltrateVolume": summary["cakeHeight_m"] * area / volume if volume > 0 else 0.0,
         "filterArea_m2": area,
         "params": entries(os.path.join(run, "constant", "magDEMProperties")),
+        "settings": key_settings(run, "ruth1D", "filtration.dat"),
         "cakeSeries": (cake["time_s"], cake["cakeHeight_m"]),
         "filtrateSeries": (flow["time_s"], flow["filtrateVolume_m3"]),
     })
@@ -191,6 +192,20 @@ def columns():
             + ["filterArea_m2", "phi_m", "Bcrit_simulation_T", "Bcrit_forceBalance_T"])
 
 
+PROVENANCE = ("revision", "integrator", "loading", "forceScale_N", "timeStep_s",
+              "gapStepFraction", "seedList")
+
+
+def provenance_line(fields, names=PROVENANCE):
+    """The last columns of summary.csv, the same in every row: the key
+    settings of the first run (postProcessingTables.key_settings) and the
+    seeds of every run, space-separated."""
+    values = dict(fields[0]["runs"][0]["settings"])
+    seeds = [r["settings"]["seed"] for f in fields for r in f["runs"]]
+    values["seedList"] = " ".join(dict.fromkeys(seeds))
+    return ",".join(values[c] for c in names)
+
+
 def csv_line(row):
     """The values of columns() of a row, as a line of summary.csv."""
     return ",".join(f"{float(row[c]):.8g}" for c in columns())
@@ -198,9 +213,9 @@ def csv_line(row):
 
 def write_summary(path, fields):
     with open(path, "w") as f:
-        f.write(",".join(columns()) + "\n")
+        f.write(",".join(columns() + list(PROVENANCE)) + "\n")
         for field in fields:
-            f.write(csv_line(field["row"]) + "\n")
+            f.write(f"{csv_line(field['row'])},{provenance_line(fields)}\n")
 
 
 def save_figure(fig, path):
