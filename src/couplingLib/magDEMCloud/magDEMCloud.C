@@ -158,9 +158,8 @@ void Foam::magDEMCloud::recordSettings(const dictionary& dict, const flowModel& 
 {
     const dictionary settings(magDEMInput::resolvedSettings(dict, *simulation_, flow));
     const word revision(magFiltFoamRevision());
-    Info<< "magDEM settings (resolved, defaults included), revision " << revision << ":" << nl;
-    settings.write(Info, false);
-    Info<< endl;
+    Info<< "magDEM settings (resolved, defaults included), revision " << revision << ":" << nl
+        << magDEMInput::settingsText(settings).c_str() << endl;
     caseTable::setProvenance(revision, magDEMInput::oneLine(settings));
 }
 

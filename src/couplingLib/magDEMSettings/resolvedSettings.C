@@ -2,8 +2,12 @@
 #include "readMagDEMSettings.H"
 #include "flowModel.H"
 #include "OStringStream.H"
+#include "IStringStream.H"
+#include "primitiveEntry.H"
 #include "Switch.H"
 #include "Tuple2.H"
+
+#include <charconv>
 
 namespace
 {
@@ -12,7 +16,8 @@ using namespace Foam;
 
 vector toVector(const magDEM::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
 
-wordList forceModels(const magDEM::ModelSelection& m)
+// forceModels (gravity drag ...); as written in magDEMProperties
+void addForceModels(dictionary& d, const magDEM::ModelSelection& m)
 {
     const std::pair<bool, const char*> models[] =
     {
@@ -20,12 +25,13 @@ wordList forceModels(const magDEM::ModelSelection& m)
         {m.vanDerWaals, "vanDerWaals"}, {m.doubleLayer, "doubleLayer"}, {m.dipole, "dipole"},
         {m.contact, "contact"}
     };
-    DynamicList<word> chosen;
+    std::string list("(");
     for (const auto& [on, name] : models)
     {
-        if (on) chosen.append(name);
+        if (on) list += std::string(list.size() > 1 ? " " : "") + name;
     }
-    return wordList(chosen);
+    IStringStream is(list + ");");
+    d.add(new primitiveEntry("forceModels", static_cast<Istream&>(is)));
 }
 
 void addMaterial(dictionary& d, const magDEM::SceneSettings& s)
@@ -146,6 +152,45 @@ dictionary particles(const dictionary& input, const magDEM::SceneSettings& s)
     return p;
 }
 
+// While it lives, the values added to a dictionary keep every digit
+struct allDigits
+{
+    const unsigned previous = IOstream::defaultPrecision(17);
+    ~allDigits() { IOstream::defaultPrecision(previous); }
+};
+
+// A number in the fewest digits that read back to the same double
+std::string numberText(double x)
+{
+    char text[32];
+    return std::string(text, std::to_chars(text, text + sizeof text, x).ptr);
+}
+
+std::string tokenText(const token& t)
+{
+    if (t.isScalar()) return numberText(t.scalarToken());
+    OStringStream os;
+    os << t;
+    return os.str();
+}
+
+void writeEntries(std::string& text, const dictionary& dict, const std::string& indent)
+{
+    for (const entry& e : dict)
+    {
+        text += indent + e.keyword();
+        if (e.isDict())
+        {
+            text += '\n' + indent + "{\n";
+            writeEntries(text, e.dict(), indent + "    ");
+            text += indent + "}\n";
+            continue;
+        }
+        for (const token& t : e.stream()) text += ' ' + tokenText(t);
+        text += ";\n";
+    }
+}
+
 } // End anonymous namespace
 
 
@@ -157,9 +202,10 @@ Foam::dictionary Foam::magDEMInput::resolvedSettings
 )
 {
     const magDEM::SceneSettings& s = sim.settings();
+    const allDigits digits;
     dictionary d;
     flow.writeSettings(d);
-    d.add("forceModels", forceModels(s.models));
+    addForceModels(d, s.models);
     addMaterial(d, s);
     addField(d, s);
     addPairLaws(d, s);
@@ -170,12 +216,17 @@ Foam::dictionary Foam::magDEMInput::resolvedSettings
 }
 
 
+std::string Foam::magDEMInput::settingsText(const dictionary& dict)
+{
+    std::string text;
+    writeEntries(text, dict, "");
+    return text;
+}
+
+
 std::string Foam::magDEMInput::oneLine(const dictionary& dict)
 {
-    OStringStream os;
-    os.precision(10);
-    dict.write(os, false);
-    std::string text(os.str());
+    const std::string text(settingsText(dict));
     std::string line;
     bool blank = true;
     for (const char c : text)

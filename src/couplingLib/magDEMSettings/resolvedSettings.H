@@ -35,7 +35,11 @@ dictionary resolvedSettings
     const flowModel& flow
 );
 
-//- The dictionary on one line, in dictionary syntax
+//- The dictionary in dictionary syntax, every number in the fewest digits
+//  that read back to the same value
+std::string settingsText(const dictionary& dict);
+
+//- settingsText on one line
 std::string oneLine(const dictionary& dict);
 
 } // End namespace magDEMInput
