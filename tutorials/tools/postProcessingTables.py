@@ -105,3 +105,16 @@ def key_settings(case, name, file):
             "timeStep_s": get("integration", "timeStep"),
             "gapStepFraction": get("integration", "gapStepFraction"),
             "seed": get("particles", "seed")}
+
+
+# the provenance columns of a summary of runs (summary_settings)
+SUMMARY_SETTINGS = ("revision", "integrator", "loading", "forceScale_N", "timeStep_s",
+                    "gapStepFraction", "seedList")
+
+
+def summary_settings(runs):
+    """The SUMMARY_SETTINGS of runs (their key_settings): the first run's,
+    and the seeds of every run, space-separated."""
+    values = dict(runs[0])
+    values["seedList"] = " ".join(dict.fromkeys(r["seed"] for r in runs))
+    return {c: values[c] for c in SUMMARY_SETTINGS}

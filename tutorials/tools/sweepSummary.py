@@ -51,7 +51,8 @@ import numpy as np  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ensembleStats import estimate, fraction  # noqa: E402
-from postProcessingTables import key_settings, read_table  # noqa: E402
+from postProcessingTables import (SUMMARY_SETTINGS, key_settings, read_table,  # noqa: E402
+                                  summary_settings)
 
 MU0 = 1.25663706212e-6
 # the values of one run that are reported as mean and ci95 over the seeds
@@ -192,17 +193,13 @@ def columns():
             + ["filterArea_m2", "phi_m", "Bcrit_simulation_T", "Bcrit_forceBalance_T"])
 
 
-PROVENANCE = ("revision", "integrator", "loading", "forceScale_N", "timeStep_s",
-              "gapStepFraction", "seedList")
+PROVENANCE = list(SUMMARY_SETTINGS)
 
 
 def provenance_line(fields, names=PROVENANCE):
-    """The last columns of summary.csv, the same in every row: the key
-    settings of the first run (postProcessingTables.key_settings) and the
-    seeds of every run, space-separated."""
-    values = dict(fields[0]["runs"][0]["settings"])
-    seeds = [r["settings"]["seed"] for f in fields for r in f["runs"]]
-    values["seedList"] = " ".join(dict.fromkeys(seeds))
+    """The last columns of summary.csv, the same in every row: the
+    postProcessingTables.summary_settings of all the runs."""
+    values = summary_settings([r["settings"] for f in fields for r in f["runs"]])
     return ",".join(values[c] for c in names)
 
 
@@ -213,7 +210,7 @@ def csv_line(row):
 
 def write_summary(path, fields):
     with open(path, "w") as f:
-        f.write(",".join(columns() + list(PROVENANCE)) + "\n")
+        f.write(",".join(columns() + PROVENANCE) + "\n")
         for field in fields:
             f.write(f"{csv_line(field['row'])},{provenance_line(fields)}\n")
 

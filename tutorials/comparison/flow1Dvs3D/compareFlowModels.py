@@ -7,8 +7,9 @@ has one row per model and field at the runs' final state: `seeds` (the runs
 that went to the end), `stopped` (the runs whose log does not end with
 'End', e.g. unstable: named on stderr and left out), then every value as
 <name>_mean and <name>_ci95, the half-width of the 95 % confidence interval
-of the mean over the seeds (ensembleStats.py; nan for one seed). differences.csv has one row per model other than cfd3D and
-field: the model's value minus cfd3D's, seed by seed (the runs of one seed
+of the mean over the seeds (ensembleStats.py; nan for one seed), last the
+provenance of the runs (postProcessingTables.summary_settings).
+differences.csv has one row per model other than cfd3D and field: the model's value minus cfd3D's, seed by seed (the runs of one seed
 start from the same particles), as <name>_diff_mean and <name>_diff_ci95
 over the seeds both ran to the end; a paired difference, whose interval
 leaves out the scatter the two models share. The plots:
@@ -54,7 +55,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 from ensembleStats import estimate  # noqa: E402
-from postProcessingTables import read_table, table_files  # noqa: E402
+from postProcessingTables import (SUMMARY_SETTINGS, key_settings, read_table,  # noqa: E402
+                                  summary_settings, table_files)
 from sweepSummary import seed_runs  # noqa: E402
 
 MODELS = ("ruth1D", "ruth1Dconsistent", "cfd3D")
@@ -79,7 +81,8 @@ QUANTITIES = [
     "couplingSteps", "wallTimePerStep_s",
 ] + [f"{stage}_s" for stage in STAGES] + ["runClockTime_s", "runCpuTime_s", "bulkPorosity",
                                           "tortuosityGeometric", "depositParticles"]
-COLUMNS = ["model", "B_T", "seeds", "stopped"] + [f"{q}_{s}" for q in QUANTITIES for s in ("mean", "ci95")]
+COLUMNS = (["model", "B_T", "seeds", "stopped"]
+           + [f"{q}_{s}" for q in QUANTITIES for s in ("mean", "ci95")] + list(SUMMARY_SETTINGS))
 # the values compared seed by seed with cfd3D (differences.csv)
 DIFFERENCES = ["time_s", "cakeHeight_m", "filtrateVelocity_m_per_s", "porosity", "bulkPorosity",
                "tortuosityPath", "tortuosityGeometric", "specificResistance_per_m2",
@@ -190,6 +193,9 @@ def field_ensemble(model, B, field_dir):
     for key in QUANTITIES:
         mean, _, ci95, _ = estimate([values[key] for values, _ in runs])
         row[f"{key}_mean"], row[f"{key}_ci95"] = mean, ci95
+    flow_model = FLOW_MODEL[model]
+    row.update(summary_settings([key_settings(case, flow_model, FLOW_TABLE[flow_model][0])
+                                 for case in finished]))
     by_seed = {os.path.basename(case): values for case, (values, _) in zip(finished, runs)}
     return row, by_seed, [history for _, history in runs]
 
