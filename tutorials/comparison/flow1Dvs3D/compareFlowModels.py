@@ -9,7 +9,8 @@ that went to the end), `stopped` (the runs whose log does not end with
 <name>_mean and <name>_ci95, the half-width of the 95 % confidence interval
 of the mean over the seeds (ensembleStats.py; nan for one seed), last the
 provenance of the runs (postProcessingTables.summary_settings).
-differences.csv has one row per model other than cfd3D and field: the model's value minus cfd3D's, seed by seed (the runs of one seed
+differences.csv has one row per model other than cfd3D and field: the model's
+value minus cfd3D's, seed by seed (the runs of one seed
 start from the same particles), as <name>_diff_mean and <name>_diff_ci95
 over the seeds both ran to the end; a paired difference, whose interval
 leaves out the scatter the two models share. The plots:
