@@ -20,7 +20,10 @@ csvColumn() {
 # everyRow <python condition on r, the row's values by column name> [csv]
 everyRow() {
     /usr/bin/python3 -c 'import csv, sys
-rows = [{k: float(v) for k, v in row.items()} for row in csv.DictReader(open(sys.argv[2]))]
+settings = {"revision", "integrator", "loading", "forceScale_N", "timeStep_s", "gapStepFraction",
+            "seedList"}
+rows = [{k: v if k in settings else float(v) for k, v in row.items()}
+        for row in csv.DictReader(open(sys.argv[2]))]
 sys.exit(not rows or not all(eval(sys.argv[1], {"r": r}) for r in rows))' "$1" "${2:-summary.csv}"
 }
 initial() { echo "runs/B_$1/seed_$2/0/uniform/magDEM/particles.dat"; }
@@ -35,6 +38,8 @@ check "seed_2 runs with particles/seed 2" test \
     "$(foamDictionary -entry particles/seed -value runs/B_0.1/seed_2/constant/magDEMProperties)" = 2
 check "the seeds start from different particles" bash -c "! cmp -s $(initial 0 1) $(initial 0 2)"
 check "one seed starts from the same particles at both fields" cmp -s "$(initial 0 1)" "$(initial 0.1 1)"
+check "the provenance of the runs in every row" everyRow \
+    'r["loading"] == "source" and r["seedList"] == "1 2" and float(r["forceScale_N"]) > 0'
 check "a cake at both fields" everyRow 'r["cakeHeight_m_mean"] > 0'
 check "a finite porosity interval" everyRow '0 <= r["porosity_ci95"] < 1'
 check "no field: E_S infinite, no interval" test "$(csvColumn E_S_mean | cut -d' ' -f1) $(csvColumn E_S_ci95 | cut -d' ' -f1)" = "inf nan"

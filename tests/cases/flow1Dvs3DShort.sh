@@ -54,7 +54,7 @@ done
 checkTiming() { # <model> <field> <header>
     local flowModel=${1%consistent}
     local table=runs/$1/$2/postProcessing/$flowModel/0/timing.dat
-    check "$1 $2: timing stages" test "$(sed -n 2p $table)" = "$3"
+    check "$1 $2: timing stages" test "$(grep '^#' $table | tail -n1)" = "$3"
     check "$1 $2: timing cumulated, total the sum of the stages" awk '!/^#/ {
         s = 0; for (k = 2; k < NF; k++) { s += $k; if ($k < last[k]) bad = 1; last[k] = $k }
         if (s - $NF > 1e-6 * $NF || $NF - s > 1e-6 * $NF) bad = 1; rows++ }

@@ -16,7 +16,8 @@ Description
         # magFiltFoam revision <revision of the source>
         # settings <the resolved settings of the run on one line>
     given once per run by setProvenance (magDEMCloud); the rows wait in
-    memory until then.
+    memory until then. A table of an application without a scene
+    (postProcess -func cakeAnalysis) records the settings as unknown.
 
 SourceFiles
     caseTable.C

@@ -211,7 +211,8 @@ Foam::dictionary Foam::magDEMInput::resolvedSettings
     addPairLaws(d, s);
     addContact(d, s);
     addNumerics(d, sim);
-    d.add("particles", particles(input, s));
+    // a continued run may leave out the particles (they are read from its state)
+    if (input.isDict("particles")) d.add("particles", particles(input, s));
     return d;
 }
 
