@@ -3,7 +3,9 @@
 # word, an empty value, a list, or a brace or semicolon deleted) and 10 of a
 # particle file. Every outcome either runs to the end, or stops with
 # OpenFOAM's fatal error naming the dictionary file or the particle file;
-# never a signal, an uncaught exception or a hang (30 s).
+# never a signal, an uncaught exception or a hang (30 s). A run that ends
+# after a changed value shows it in its settings echo (the value as used:
+# magnitudes below 1e-300 read as 0).
 shortCase none/suspensionAgglomeration 0.00002
 props=constant/magDEMProperties
 cp $props props.orig
@@ -15,9 +17,23 @@ outcome() {
     [ "$rc" -ne 124 ] || { echo "hang (30 s), see $log" >&2; return 1; }
     [ "$rc" -lt 128 ] || { echo "signal $((rc - 128)), see $log" >&2; return 1; }
     ! grep -Eq "terminate called|Segmentation|uncaught" "$log" || { echo "crash, see $log" >&2; return 1; }
-    if [ "$rc" -eq 0 ]; then grep -q '^End' "$log"; return; fi
+    if [ "$rc" -eq 0 ]; then grep -q '^End' "$log" && echoed "$log"; return; fi
     grep -q "FOAM FATAL" "$log" && grep -q "$file" "$log" \
         || { echo "exit $rc without an error naming $file, see $log" >&2; return 1; }
+}
+# echoed <log>: the changed value of mutation.txt ("... key -> 'value'"), if
+# any, in the log's settings echo
+echoed() {
+    local key value
+    key=$(sed -n "s/.*: \([A-Za-z]*\) -> '.*'$/\1/p" mutation.txt)
+    [ -n "$key" ] || return 0
+    value=$(sed -n "s/.* -> '\(.*\)'$/\1/p" mutation.txt)
+    sed -n '/^magDEM settings (resolved/,/^Force audit/p' "$1" | awk -v k="$key" -v v="$value" '
+        $1 == k { sub(/;$/, "", $2); shown = $2
+                  if (shown == v || (shown + 0 == v + 0 && v ~ /^[-+0-9.e]+$/) \
+                      || (shown == 0 && v + 0 > -1e-290 && v + 0 < 1e-290)) found = 1 }
+        END { exit !found }' \
+        || { echo "the settings echo of $1 does not show $key = $value" >&2; return 1; }
 }
 for k in $(seq 1 40); do
     $mutate dictionary "$k" < props.orig > $props 2> mutation.txt

@@ -5,7 +5,8 @@
   fuzzMutations.py particles SEED < particles.dat > mutated
 
 dictionary: a value of a random 'key value;' entry replaced by one of
-VALUES, or a random '}' or ';' deleted; particles: a random field of a row
+VALUES (described as "line N: key -> 'value'"), or a random '}' or ';'
+deleted; particles: a random field of a row
 replaced by one of VALUES, or a row truncated. The mutation is described
 on stderr.
 """
@@ -26,7 +27,7 @@ def mutate_dictionary(lines, rng):
         value = rng.choice(VALUES)
         match = ENTRY.match(lines[k])
         lines[k] = f"{match.group(1)}{value}{match.group(3)}"
-        return f"line {k + 1}: value -> '{value}'"
+        return f"line {k + 1}: {match.group(1).split()[0]} -> '{value}'"
     marks = [(k, c) for k, line in enumerate(lines) for c in "};" if c in line
              and not line.lstrip().startswith("//")]
     k, c = rng.choice(marks)
