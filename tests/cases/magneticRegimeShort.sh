@@ -12,3 +12,5 @@ check "the step control reports its rejected steps" logHas log.magFiltFoam 'step
 check "a deposit forms" awk '!/^#/ { n = $16 } END { exit !(n > 10) }' postProcessing/cake/0/cake.dat
 check "the surface descends by V/A" awk '!/^#/ { if (!s0) { s0 = $4 + $3 / 1.6e-9 } r = ($4 + $3 / 1.6e-9) / s0 - 1 }
     END { exit !(r * r < 1e-12) }' postProcessing/ruth1D/0/filtration.dat
+check "the settings of the tables give the overdamped bound as set (0), a valid input" \
+    grep -q "^# settings .*integrator overdampedImplicit; timeStep 0;" postProcessing/cake/0/cake.dat

@@ -114,7 +114,9 @@ void addNumerics(dictionary& d, const magDEM::Simulation& sim)
     const auto& i = s.integration;
     dictionary in;
     in.add("integrator", word(i.integrator));
-    in.add("timeStep", sim.stepBound());
+    // explicit: the step in use; overdampedImplicit: its bound as set (0:
+    // none), since its steps follow the motion (doc/theory/integrators.md O5)
+    in.add("timeStep", magDEM::isOverdamped(i.integrator) ? i.timeStep : sim.stepBound());
     in.add("timeStepFactor", i.timeStepFactor);
     in.add("slowInterval", label(i.slowInterval));
     in.add("gapStepFraction", i.gapStepFraction);

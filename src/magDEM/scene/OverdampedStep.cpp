@@ -150,7 +150,6 @@ double Simulation::overdampedStep(double longest)
         rightHandSide_[i] = drag_.coefficient[i] * drag_.liquidVelocity[i] + particles_.force[i];
     // the fewest equal steps of at most the proposal that end on `longest`
     double dt = longest / std::ceil(longest / std::min(proposedStep_, stepBound_) * (1.0 - 1e-12));
-    const double shortest = 1e-6 * timeStepBounds(settings_, particles_).relaxation;
     for (;;) {
         displacement_.resize(n);
         for (Index i = 0; i < n; ++i) displacement_[i] = dt * particles_.velocity[i]; // first guess
@@ -166,6 +165,7 @@ double Simulation::overdampedStep(double longest)
         ++rejectedSteps_;
         dt *= std::isfinite(ratio) ? std::max(0.1, 0.9 / ratio) : 0.5;
         proposedStep_ = dt;
+        const double shortest = 1e-6 * timeStepBounds(settings_, particles_).relaxation;
         if (dt < shortest) {
             Index worst = 0;
             for (Index i = 1; i < n; ++i)
