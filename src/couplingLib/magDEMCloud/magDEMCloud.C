@@ -205,8 +205,7 @@ void Foam::magDEMCloud::report() const
             << sim.rejectedSteps() << ", solver iterations per step "
             << double(sim.solverIterations())/max(sim.stepCount(), 1L) << nl;
     }
-    Info
-        << "magDEM: largest overlap so far " << sim.largestOverlapRatio()
+    Info<< "magDEM: largest overlap so far " << sim.largestOverlapRatio()
         << " allowed overlaps ("
         << 100*sim.largestOverlapRatio()*sim.settings().contact.allowedOverlapFraction
         << " % of d for equal beads)" << endl;
