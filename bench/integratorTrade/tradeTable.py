@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """The speed/accuracy trade table of the time integrators, as Markdown.
 
 The runs are WORK/<scene>/<method>/B_<B>/ (one run, seed 1) or

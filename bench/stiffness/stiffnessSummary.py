@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Summarise a stiffness study (runStiffnessStudy): one row per contact
 setting, written to PREFIX.csv and PREFIX.md.
 

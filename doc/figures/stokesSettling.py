@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Self-induced velocity of a lone settling bead in cfd3D
 (doc/theory/cfd3D.md, "Lone particle settling: self-induced velocity").
 

@@ -19,7 +19,7 @@ csvColumn() {
 }
 # everyRow <python condition on r, the row's values by column name> [csv]
 everyRow() {
-    /usr/bin/python3 -c 'import csv, sys
+    python3 -c 'import csv, sys
 settings = {"revision", "integrator", "loading", "forceScale_N", "timeStep_s", "gapStepFraction",
             "seedList"}
 rows = [{k: v if k in settings else float(v) for k, v in row.items()}
@@ -51,7 +51,7 @@ done
 
 # --time: the cake values of the analysis nearest that time, over the seeds
 t0=$(awk '!/^#/ && ++n == 3 { print $1 }' runs/B_0/seed_1/postProcessing/cake/0/cake.dat)
-/usr/bin/python3 ../../tools/sweepSummary.py runs early.csv --time "$t0" > log.earlySummary 2>&1
+python3 ../../tools/sweepSummary.py runs early.csv --time "$t0" > log.earlySummary 2>&1
 heightAt() { awk -v t="$t0" '!/^#/ && $1 == t { print $2 }' "runs/B_0/seed_$1/postProcessing/cake/0/cake.dat"; }
 check "--time $t0: h_c the seeds' mean at that analysis" awk \
     -v m="$(csvColumn cakeHeight_m_mean early.csv | cut -d' ' -f1)" -v a="$(heightAt 1)" -v b="$(heightAt 2)" \
@@ -60,7 +60,7 @@ check "--time $t0: h_c the seeds' mean at that analysis" awk \
 SWEEP_RUNS=wide WIDTH=2 SWEEP_SET=integration/timeStepFactor=0.4 \
     ../../tools/runFieldSweep ../classicalFiltration 38.2 0 > log.wide 2>&1
 check "the wide run succeeds (see log.wide)" test -f wide/B_0/case.foam
-/usr/bin/python3 ../../tools/sweepSummary.py wide wide.csv > log.wideSummary 2>&1
+python3 ../../tools/sweepSummary.py wide wide.csv > log.wideSummary 2>&1
 check "wide column: four times the cells" test "$(cellCount wide/B_0)" = "$(( 4 * $(cellCount runs/B_0/seed_1) ))"
 check "wide column: four times the beads (to rounding)" awk -v w="$(particleCount wide/B_0)" \
     -v n="$(particleCount runs/B_0/seed_1)" 'BEGIN { d = w - 4 * n; exit !(d * d <= 9) }'

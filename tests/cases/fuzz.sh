@@ -10,7 +10,7 @@ shortCase none/suspensionAgglomeration 0.00002
 props=constant/magDEMProperties
 cp $props props.orig
 printf '1e-5 1e-5 1e-5 5e-6\n3e-5 3e-5 3e-5 5e-6\n2e-5 2e-5 6e-5 5e-6\n' > beads.orig
-mutate="/usr/bin/python3 $MAGFILTFOAM_DIR/tests/cases/fuzzMutations.py"
+mutate="python3 $MAGFILTFOAM_DIR/tests/cases/fuzzMutations.py"
 # outcome <log> <rc> <file the error must name>: a clean end or a named error
 outcome() {
     local log="$1" rc="$2" file="$3"

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """One seeded mutation of a valid input, for tests/cases/fuzz.sh.
 
   fuzzMutations.py dictionary SEED < magDEMProperties > mutated

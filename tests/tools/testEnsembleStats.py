@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Unit tests of tutorials/tools/ensembleStats.py: the Student t quantile
 against tabulated critical values, the coverage of the 95 % confidence
 interval on synthetic normal ensembles, and the Wilson interval of a flag."""

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Unit test of tutorials/tools/loadingSummary.py on synthetic field sweeps of
 two loadings, two seeds per B (the run folders of testSweepSummary.py, one
 of them restarted): at 0.1 T the field keeps the medium free for `source`

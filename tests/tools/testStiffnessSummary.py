@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Unit test of bench/stiffness/stiffnessSummary.py on synthetic run folders:
 setting F1e-9 with two finished seeds, setting E1e9 with one finished seed
 and one that did not finish. The csv must give the hand-computed means, 95 %

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Unit test of tutorials/tools/sweepSummary.py on synthetic run folders: an
 ensemble of three seeds at B = 0 (runs/B_0/seed_<k>/, one of them restarted)
 and a single run at B = 0.1 T (runs/B_0.1/), each with the tables the

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Unit test of bench/integratorTrade/tradeTable.py on synthetic run folders
 of one scene: the reference exponentialVerlet and overdamped_0.25 as single
 runs at B = 0, overdamped_1 as seeds at B = 0 (two finished, one without its

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Summarise a field study over the loadings of the bed's drag
 (ruth1DProps/loading, doc/theory/filtration.md (F3s), (F3c)): a field sweep
 of ruth1D runs per loading (runFieldSweep), each summarised as by

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Plot a ruth1D run: filtrate velocity, filtrate volume and cake height
 against time, from postProcessing/ruth1D/<startTime>/filtration.dat.
 

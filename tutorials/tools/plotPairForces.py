@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Plot postProcessing/interactions/pairForces.csv (written by
 magDEMInteractions): pair forces of two beads against their surface gap.
 

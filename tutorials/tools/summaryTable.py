@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """The measured table of a sweep's README from its summary.csv: one row per
 flux density (and loading, when the summary's first column is that:
 loadingSummary.py), every value as mean ± the half-width of its 95 %

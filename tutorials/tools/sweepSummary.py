@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Summarise a field sweep of ruth1D runs: summary.csv, one row per flux
 density, and the plots
 

@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Plot a cfd3D run: superficial velocity at the medium (with the Ruth law
 of the analysed cake), filtrate volume, cake height and liquid surface,
 and the tortuosities, from postProcessing/cfd3D/<startTime>/flow.dat.

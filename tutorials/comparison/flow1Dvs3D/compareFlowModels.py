@@ -1,4 +1,4 @@
-#!/usr/bin/python3
+#!/usr/bin/env python3
 """Compare the models run on the same scene at the same flux densities:
 ruth1D with the source's loading (ruth1D), ruth1D with the load-consistent
 loading (ruth1Dconsistent) and cfd3D, in RUNS_DIR/<model>/B_<T>/ (one run)
