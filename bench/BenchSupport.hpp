@@ -3,7 +3,7 @@
 // memory use).
 //
 // Result rows have the columns of the peer scripts' results.tsv
-// (the peers' benchmark folder, PEERS of bench/runPeerComparison), so one
+// (bench/peers/runLiggghtsSettle, runLammpsDipole), so one
 // table holds both codes:
 //     code  part  N  ranks  steps  rep  loop_s  particle_steps_per_s
 // printed on stdout with the prefix "RESULT\t"; every other line is
@@ -66,11 +66,11 @@ struct Bed {
 Bed readDump(const std::string& path, double density);
 
 // Write the LIGGGHTS 'custom' dump of in.settle (id type x y z vx vy vz
-// radius c_cn), readable by peers/tools/phi_profile.py and tile_dump.py.
+// radius c_cn), readable by bench/peers/tools/bedProfile.py and tileBed.py.
 void writeDump(const std::string& path, const magDEM::Simulation& sim, long step);
 
 // The bed repeated kx * ky times in x and y (it must be periodic there),
-// as peers/tools/tile_dump.py does; ids are renumbered.
+// as bench/peers/tools/tileBed.py does; ids are renumbered.
 Bed tile(const Bed& bed, int kx, int ky);
 
 // Particle-particle contacts (overlap > 0) of each particle, by storage index.
@@ -79,7 +79,7 @@ std::vector<int> contactCounts(const magDEM::Simulation& sim);
 // "# part: mean contacts per sphere, list pairs per sphere, list builds" at the end of a run.
 void printListStatistics(const std::string& part, const magDEM::Simulation& sim);
 
-// The solid-fraction profile of peers/tools/phi_profile.py (exact sphere-slab
+// The solid-fraction profile of bench/peers/tools/bedProfile.py (exact sphere-slab
 // volumes, slabs of 0.25 d, bulk between 2 d above the floor and 2 d below
 // the surface H where the profile drops to half the [2 d, 5 d] value).
 struct BedProfile {

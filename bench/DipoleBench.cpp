@@ -1,5 +1,5 @@
 // magDEM benchmark: point dipoles of fixed orientation, the scene of LAMMPS's
-// in.dipole (lammps/in.dipole and lammps_dipole.sh of the peers' folder).
+// in.dipole (bench/peers/lammps/in.dipole and bench/peers/runLammpsDipole).
 //
 // Same as the peer: N spheres at volume fraction 0.1 in a cube of edge
 // (N pi/6/0.1)^(1/3) d, dipole moments all along +z (never rotated), the

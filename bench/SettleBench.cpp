@@ -1,5 +1,5 @@
 // magDEM benchmark: the dense-bed scene of LIGGGHTS's in.settle
-// (liggghts/in.settle and liggghts_settle.sh of the peers' folder).
+// (bench/peers/liggghts/in.settle and bench/peers/runLiggghtsSettle).
 //
 // N monodisperse spheres, d = 1 mm, rho = 2500 kg/m^3, Hertz-Mindlin contact
 // with tangential history (E = 5 MPa, nu = 0.3, e = 0.3, mu = 0.5), gravity
@@ -11,12 +11,12 @@
 // Rotation (--rotation 1, the default) as LIGGGHTS's 'fix nve/sphere': the
 // spheres spin (doc/models/rotation.md) and the wall has the Coulomb limit
 // (LIGGGHTS's wall slides at mu); --rotation 0: no rotation and the
-// no-slip filter medium (LIGGGHTS: bench/peers/in.settle-norotation).
+// no-slip filter medium (LIGGGHTS: bench/peers/liggghts/in.settle with -var integrate nve).
 //
 // Parts (--parts, any of "A", "S", "B"):
 //   A  --steps steps right after insertion, --reps times  -> RESULT rows "fall"
 //   S  settle --steps + --settle steps, then the bulk solid fraction and the
-//      coordination (the method of peers/tools/phi_profile.py); the settled bed
+//      coordination (the method of bench/peers/tools/bedProfile.py); the settled bed
 //      is written to --dump (a LIGGGHTS dump)              -> "PHI" lines
 //   B  --dense-steps steps on a settled bed, --reps times   -> "dense"
 //      The bed is --bed DUMP (e.g. the peer's settled_N10000_s0.dump, for an

@@ -12,7 +12,7 @@ The ratio is magDEM's median over the peer's median for the same part and
 steps and the same N (or, marked *, the nearest peer N within 15 %), against
 the peer on 1 rank ("vs serial") and on as many ranks as magDEM has threads
 ("same cores"). Peer rows read from the peers' recorded results (a path
-with /results/) are marked "(recorded)". PHI and MEMORY lines of the --log
+with /recorded/: bench/peers/recorded) are marked "(recorded)". PHI and MEMORY lines of the --log
 files (the bench output) follow the table.
 """
 import statistics
@@ -33,7 +33,7 @@ def read(paths):
                     continue
                 key = (c[0], c[1], int(c[2]), int(c[3]), int(c[4]))
                 groups.setdefault(key, []).append(float(c[6]))
-                if "/results/" in path:
+                if "/recorded/" in path:
                     recorded.add(key)
     return groups, recorded
 
