@@ -45,8 +45,8 @@ int main(int argc, char** argv)
     s.domain.lo = Vec3::Zero();
     s.domain.hi = Vec3(edge, edge, edge);
     s.models.gravity = s.models.magneticGradient = false;
-    s.models.vanDerWaals = s.models.doubleLayer = false;
-    s.models.drag = s.models.dipole = s.models.contact = true;
+    s.pairLaw<VanDerWaals>().on = s.pairLaw<DoubleLayer>().on = false;
+    s.models.drag = s.pairLaw<Dipole>().on = s.models.contact = true;
     s.field.fluxDensity = 0.05;
     s.field.gradient = 0.0;
     s.integration.timeStep = 1e-6;

@@ -53,7 +53,7 @@ SceneSettings settleScene(const Domain& box, int slowInterval, int threads, bool
     s.gravity = Vec3(0.0, 0.0, -9.81);
     s.models = ModelSelection{};
     s.models.drag = s.models.magneticGradient = false;
-    s.models.vanDerWaals = s.models.doubleLayer = s.models.dipole = false;
+    s.switchOffPairLaws();
     s.field = MagneticField{};
     s.contact.stiffness = Contact::Stiffness::youngsModulus;
     s.contact.youngsModulus = 5e6;

@@ -53,7 +53,7 @@ cp props.orig $props
 setEntry $props neighbourSearch/cutoffDiameters 1
 expectFailure log.cutoff magFiltFoam
 check "a cut-off of one diameter with gap forces is refused" logHas log.cutoff \
-    "Entry 'cutoffDiameters' of dictionary .*neighbourSearch is 1; with van der Waals, double-layer or dipole forces on it must exceed 1"
+    "Entry 'cutoffDiameters' of dictionary .*neighbourSearch is 1; with a pair force acting across a gap \\(vanDerWaals doubleLayer dipole\\) on it must exceed 1"
 setEntry $props forceModels "(gravity drag contact)"
 magFiltFoam > log.cutoffContactOnly 2>&1
 check "a cut-off of one diameter with contact alone runs" logHas log.cutoffContactOnly '^End'

@@ -107,8 +107,8 @@ int main(int argc, char *argv[])
     audit.print(table);
     Info<< table.str().c_str() << endl;
 
-    const magDEM::VanDerWaals vdw(s.vanDerWaals);
-    const magDEM::DoubleLayer dl(s.doubleLayer);
+    const magDEM::VanDerWaals vdw(s.pairLaw<magDEM::VanDerWaals>().params);
+    const magDEM::DoubleLayer dl(s.pairLaw<magDEM::DoubleLayer>().params);
     const magDEM::Dipole dipole;
     const magDEM::Contact contact(s.contact);
     const double moment = magDEM::Dipole::moment
@@ -126,7 +126,7 @@ int main(int argc, char *argv[])
     csv << "gap_m,vdW_N,doubleLayer_N,dipoleHeadToTail_N,dipoleSideBySide_N,contact_N" << nl;
 
     const double overlap = contact.allowedOverlap(a, a);
-    for (const scalar gap : sampleGaps(overlap, s.vanDerWaals.minimumGap, audit.cutoff - d))
+    for (const scalar gap : sampleGaps(overlap, s.pairLaw<magDEM::VanDerWaals>().params.minimumGap, audit.cutoff - d))
     {
         const double r = d + gap;
         magDEM::Vec3 history = magDEM::Vec3::Zero();

@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <stdexcept>
 #include <thread>
+#include <type_traits>
+#include <vector>
 
 namespace
 {
@@ -52,29 +54,59 @@ void readDomain(const fvMesh& mesh, magDEM::Domain& domain)
     domain.periodicY = periodicNormals.y() > 0.99;
 }
 
-void readForceModels(const dictionary& dict, magDEM::ModelSelection& m)
+// forceModels: the one-body models, contact, and the registry's pair laws.
+void readForceModels(const dictionary& dict, magDEM::SceneSettings& s)
 {
-    const wordList valid
+    auto& m = s.models;
+    const std::pair<const char*, bool*> oneBodyAndContact[] =
     {
-        "gravity", "drag", "magneticGradient", "vanDerWaals", "doubleLayer",
-        "dipole", "contact"
+        {"gravity", &m.gravity}, {"drag", &m.drag}, {"magneticGradient", &m.magneticGradient},
+        {"contact", &m.contact}
     };
-    const wordList chosen(dict.get<wordList>("forceModels"));
-    m = magDEM::ModelSelection{};
-    m.gravity = m.drag = m.magneticGradient = m.vanDerWaals = false;
-    m.doubleLayer = m.dipole = m.contact = false;
-    for (const word& name : chosen)
+    wordList valid;
+    for (const auto& [name, on] : oneBodyAndContact)
     {
-        if (name == "gravity") m.gravity = true;
-        else if (name == "drag") m.drag = true;
-        else if (name == "magneticGradient") m.magneticGradient = true;
-        else if (name == "vanDerWaals") m.vanDerWaals = true;
-        else if (name == "doubleLayer") m.doubleLayer = true;
-        else if (name == "dipole") m.dipole = true;
-        else if (name == "contact") m.contact = true;
-        else unknownName(dict, "forceModels", name, valid);
+        valid.append(name);
+        *on = false;
+    }
+    for (const char* name : magDEM::pairLawNames()) valid.append(name);
+    s.switchOffPairLaws();
+    for (const word& name : dict.get<wordList>("forceModels"))
+    {
+        bool known = false;
+        for (const auto& [model, on] : oneBodyAndContact)
+        {
+            if (name == model) *on = known = true;
+        }
+        magDEM::forEachLawSetting(s.pairLaws, [&](auto& setting)
+        {
+            using Law = typename std::decay_t<decltype(setting)>::Law;
+            if (name == Law::name) setting.on = known = true;
+        });
+        if (!known) unknownName(dict, "forceModels", name, valid);
     }
 }
+
+// The dictionary of a pair law's parameters: <name>Props.
+word propsName(const char* lawName)
+{
+    return word(word(lawName) + "Props");
+}
+
+// Reads each parameter a pair law visits (PairLaw.hpp) from its dictionary,
+// within the law's range; an absent entry keeps the reference scene's value.
+struct ParameterReader
+{
+    const dictionary& dict;
+    void operator()(const char* entry, scalar& value, scalar lo, scalar hi) const
+    {
+        value = checkedScalar(dict, entry, lo, hi, value);
+    }
+    void operator()(const char* entry, int& value, label lo, label hi) const
+    {
+        value = int(checkedLabel(dict, entry, lo, hi, value));
+    }
+};
 
 // Outside the plausible range of magnetic filtration (doc/userGuide/
 // magDEMProperties.md, "Plausibility"): a warning naming the entry and the
@@ -147,19 +179,18 @@ void readField(const dictionary& parent, magDEM::SceneSettings& s)
 
 void readPairLaws(const dictionary& parent, magDEM::SceneSettings& s)
 {
-    const dictionary vdw(optionalDict(parent, "vanDerWaalsProps"));
-    s.vanDerWaals.hamaker = checkedScalar(vdw, "hamaker", 0.0, 1e-17, s.vanDerWaals.hamaker);
-    s.vanDerWaals.minimumGap = checkedScalar(vdw, "minimumGap", 1e-12, 1e-6, s.vanDerWaals.minimumGap);
+    magDEM::forEachLawSetting(s.pairLaws, [&](auto& setting)
+    {
+        using Law = typename std::decay_t<decltype(setting)>::Law;
+        const dictionary props(optionalDict(parent, propsName(Law::name)));
+        Law::visitParameters(setting.params, ParameterReader{props});
+    });
+    // one Born cut a_0 for van der Waals and the double layer
+    s.pairLaw<magDEM::DoubleLayer>().params.minimumGap = s.pairLaw<magDEM::VanDerWaals>().params.minimumGap;
+}
 
-    const dictionary dl(optionalDict(parent, "doubleLayerProps"));
-    auto& p = s.doubleLayer;
-    p.zetaPotential = checkedScalar(dl, "zetaPotential", -1.0, 1.0, p.zetaPotential);
-    p.ionConcentration = checkedScalar(dl, "ionConcentration", 1e-12, 10.0, p.ionConcentration);
-    p.valence = checkedLabel(dl, "valence", 1, 4, p.valence);
-    p.relativePermittivity = checkedScalar(dl, "relativePermittivity", 1.0, 1e3, p.relativePermittivity);
-    p.temperature = checkedScalar(dl, "temperature", 1.0, 1e4, p.temperature);
-    p.minimumGap = s.vanDerWaals.minimumGap;
-
+void readContact(const dictionary& parent, magDEM::SceneSettings& s)
+{
     const dictionary c(optionalDict(parent, "contactProps"));
     auto& k = s.contact;
     const word stiffness = checkedWord(c, "stiffness", {"forceScale", "youngsModulus"}, "forceScale");
@@ -235,17 +266,15 @@ void checkRotationIntegrator(const dictionary& dict, const magDEM::SceneSettings
 // a misspelt entry stops instead of leaving a setting at its default.
 void checkEntries(const dictionary& dict)
 {
-    checkKnownEntries
-    (
-        dict,
-        {
-            "FoamFile", "flowModel", "ruth1DProps", "cfd3DProps", "cakeAnalysisProps",
-            "forceModels", "material", "gravity", "magneticField", "magnetisation",
-            "vanDerWaalsProps", "doubleLayerProps", "contactProps", "neighbourSearch",
-            "integration", "walls", "particles"
-        }
-    );
-    const std::pair<const char*, wordList> subDictionaries[] =
+    wordList topLevel
+    {
+        "FoamFile", "flowModel", "ruth1DProps", "cfd3DProps", "cakeAnalysisProps",
+        "forceModels", "material", "gravity", "magneticField", "magnetisation",
+        "contactProps", "neighbourSearch", "integration", "walls", "particles"
+    };
+    for (const char* name : magDEM::pairLawNames()) topLevel.append(propsName(name));
+    checkKnownEntries(dict, topLevel);
+    std::vector<std::pair<word, wordList>> subDictionaries =
     {
         {"ruth1DProps", {"pressureDifference", "mediumResistance", "analysisInterval", "loading"}},
         {
@@ -271,11 +300,6 @@ void checkEntries(const dictionary& dict)
             "magnetisation",
             {"law", "saturation", "initialSusceptibility", "table", "extrapolation", "dipoleFraction"}
         },
-        {"vanDerWaalsProps", {"hamaker", "minimumGap"}},
-        {
-            "doubleLayerProps",
-            {"zetaPotential", "ionConcentration", "valence", "relativePermittivity", "temperature"}
-        },
         {
             "contactProps",
             {
@@ -294,22 +318,42 @@ void checkEntries(const dictionary& dict)
             }
         }
     };
+    magDEM::forEachPairLaw([&](auto* law)
+    {
+        using Law = std::remove_pointer_t<decltype(law)>;
+        wordList entries;
+        typename Law::Params params;
+        Law::visitParameters(params, [&](const char* entry, auto&&...) { entries.append(entry); });
+        subDictionaries.emplace_back(propsName(Law::name), entries);
+    });
     for (const auto& [name, valid] : subDictionaries)
     {
         if (dict.isDict(name)) checkKnownEntries(dict.subDict(name), valid);
     }
 }
 
+// The pair laws acting across a gap that are on, by name.
+std::string activePairLaws(const magDEM::SceneSettings& s)
+{
+    std::string names;
+    const auto on = magDEM::pairLawsOn(s.pairLaws);
+    const auto all = magDEM::pairLawNames();
+    for (std::size_t law = 0; law < all.size(); ++law)
+    {
+        if (on[law]) names += (names.empty() ? "" : " ") + std::string(all[law]);
+    }
+    return names;
+}
+
 // A cut-off of one diameter (centre to centre) keeps only touching pairs:
 // every pair force acting across a gap would be dropped.
 void checkCutoffReach(const dictionary& dict, const magDEM::SceneSettings& s)
 {
-    const auto& m = s.models;
-    if (!(m.vanDerWaals || m.doubleLayer || m.dipole) || s.neighbours.cutoffDiameters > 1) return;
+    if (!s.anyPairLawOn() || s.neighbours.cutoffDiameters > 1) return;
     FatalIOErrorInFunction(dict)
         << "Entry 'cutoffDiameters' of dictionary " << dict.name() << "/neighbourSearch is "
-        << s.neighbours.cutoffDiameters << "; with van der Waals, double-layer or dipole"
-        << " forces on it must exceed 1 (centre distance in diameters): at 1 only touching"
+        << s.neighbours.cutoffDiameters << "; with a pair force acting across a gap ("
+        << activePairLaws(s).c_str() << ") on it must exceed 1 (centre distance in diameters): at 1 only touching"
         << " pairs are kept and every force across a gap is dropped (the source: 3)"
         << exit(FatalIOError);
 }
@@ -326,10 +370,11 @@ magDEM::SceneSettings Foam::magDEMInput::readSceneSettings
     checkEntries(dict);
     magDEM::SceneSettings s;
     readDomain(mesh, s.domain);
-    readForceModels(dict, s.models);
+    readForceModels(dict, s);
     readMaterial(dict, s);
     readField(dict, s);
     readPairLaws(dict, s);
+    readContact(dict, s);
     readNumerics(dict, s);
     checkRotationIntegrator(dict, s);
     checkCutoffReach(dict, s);

@@ -8,6 +8,10 @@
 #include "Tuple2.H"
 
 #include <charconv>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -17,18 +21,21 @@ using namespace Foam;
 vector toVector(const magDEM::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
 
 // forceModels (gravity drag ...); as written in magDEMProperties
-void addForceModels(dictionary& d, const magDEM::ModelSelection& m)
+void addForceModels(dictionary& d, const magDEM::SceneSettings& s)
 {
-    const std::pair<bool, const char*> models[] =
+    const auto& m = s.models;
+    std::vector<std::pair<bool, std::string>> models =
     {
-        {m.gravity, "gravity"}, {m.drag, "drag"}, {m.magneticGradient, "magneticGradient"},
-        {m.vanDerWaals, "vanDerWaals"}, {m.doubleLayer, "doubleLayer"}, {m.dipole, "dipole"},
-        {m.contact, "contact"}
+        {m.gravity, "gravity"}, {m.drag, "drag"}, {m.magneticGradient, "magneticGradient"}
     };
+    const auto on = magDEM::pairLawsOn(s.pairLaws);
+    const auto names = magDEM::pairLawNames();
+    for (std::size_t law = 0; law < names.size(); ++law) models.emplace_back(on[law], names[law]);
+    models.emplace_back(m.contact, "contact");
     std::string list("(");
-    for (const auto& [on, name] : models)
+    for (const auto& [active, name] : models)
     {
-        if (on) list += std::string(list.size() > 1 ? " " : "") + name;
+        if (active) list += std::string(list.size() > 1 ? " " : "") + name;
     }
     IStringStream is(list + ");");
     d.add(new primitiveEntry("forceModels", static_cast<Istream&>(is)));
@@ -68,21 +75,24 @@ void addField(dictionary& d, const magDEM::SceneSettings& s)
     d.add("magnetisation", mag);
 }
 
+// Adds a parameter a pair law visits (PairLaw.hpp) to its dictionary.
+struct ParameterWriter
+{
+    dictionary& dict;
+    void operator()(const char* entry, scalar value, scalar, scalar) const { dict.add(entry, value); }
+    void operator()(const char* entry, int value, label, label) const { dict.add(entry, label(value)); }
+};
+
+// <name>Props of every pair law of the registry, as read
 void addPairLaws(dictionary& d, const magDEM::SceneSettings& s)
 {
-    dictionary vdw;
-    vdw.add("hamaker", s.vanDerWaals.hamaker);
-    vdw.add("minimumGap", s.vanDerWaals.minimumGap);
-    d.add("vanDerWaalsProps", vdw);
-
-    const auto& p = s.doubleLayer;
-    dictionary dl;
-    dl.add("zetaPotential", p.zetaPotential);
-    dl.add("ionConcentration", p.ionConcentration);
-    dl.add("valence", label(p.valence));
-    dl.add("relativePermittivity", p.relativePermittivity);
-    dl.add("temperature", p.temperature);
-    d.add("doubleLayerProps", dl);
+    magDEM::forEachLawSetting(s.pairLaws, [&](const auto& setting)
+    {
+        using Law = typename std::decay_t<decltype(setting)>::Law;
+        dictionary props;
+        Law::visitParameters(setting.params, ParameterWriter{props});
+        if (!props.empty()) d.add(word(word(Law::name) + "Props"), props);
+    });
 }
 
 void addContact(dictionary& d, const magDEM::SceneSettings& s)
@@ -207,7 +217,7 @@ Foam::dictionary Foam::magDEMInput::resolvedSettings
     const allDigits digits;
     dictionary d;
     flow.writeSettings(d);
-    addForceModels(d, s.models);
+    addForceModels(d, s);
     addMaterial(d, s);
     addField(d, s);
     addPairLaws(d, s);

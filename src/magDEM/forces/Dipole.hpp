@@ -31,6 +31,7 @@
 
 #include "magDEM/core/Particles.hpp"
 #include "magDEM/core/Types.hpp"
+#include "magDEM/forces/PairLaw.hpp"
 
 #include <cmath>
 
@@ -38,12 +39,42 @@ namespace magDEM {
 
 struct Dipole {
     static constexpr const char* name = "dipole";
+    static constexpr const char* auditLabel = "dipole (head to tail)";
 
     // No parameters: moments are passed per pair (mu_0 is a constant).
     struct Params {};
+    template <class P, class Visit>
+    static void visitParameters(P&, Visit&&) {}
 
     Dipole() = default;
     explicit Dipole(const Params&) {}
+
+    // The pair law interface (PairLaw.hpp): the moments of the scene, all
+    // along one direction; a monodisperse scene has one pair prefactor.
+    struct Evaluator {
+        const Dipole* law;
+        const double* moment;
+        Vec3 direction;
+        bool monodisperse;
+        double uniformPrefactor;
+
+        Vec3 pairForce(const PairGeometry& g) const
+        {
+            const double prefactor = monodisperse ? uniformPrefactor : pairPrefactor(moment[g.i], moment[g.j]);
+            return law->forceAlignedFrom(g.rij, g.invR, prefactor, direction);
+        }
+    };
+    Evaluator evaluator(const PairScene& scene) const
+    {
+        return {this, scene.moment->data(), scene.momentDirection, scene.monodisperse,
+                scene.uniformDipolePrefactor};
+    }
+    static double auditForce(const Params&, const AuditScene& scene, double r)
+    {
+        const double m = moment(scene.diameter, scene.solidDensity, scene.dipoleMagnetisation);
+        const Vec3& up = scene.fieldDirection;
+        return Dipole{}.forceAligned(r * up, m, m, up).norm();
+    }
 
     // mu_0 / (4 pi), T m/A
     static constexpr double muOver4Pi = constants::mu0 / (4.0 * constants::pi);

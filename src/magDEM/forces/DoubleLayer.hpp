@@ -25,6 +25,8 @@
 // SourceFiles: DoubleLayer.cpp (constructor: validation, derived constants)
 #pragma once
 
+#include "magDEM/forces/PairLaw.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -32,6 +34,7 @@ namespace magDEM {
 
 struct DoubleLayer {
     static constexpr const char* name = "doubleLayer";
+    static constexpr const char* auditLabel = "doubleLayer";
 
     struct Params {
         double zetaPotential = -5e-3;       // zeta, V (the same for all particles)
@@ -42,10 +45,30 @@ struct DoubleLayer {
         double minimumGap = 1e-9;           // a_0, m: Born cut, smallest gap used
     };
 
+    // The user settings; minimumGap is van der Waals' (one Born cut a_0).
+    template <class P, class Visit>
+    static void visitParameters(P& p, Visit&& visit)
+    {
+        visit("zetaPotential", p.zetaPotential, -1.0, 1.0);
+        visit("ionConcentration", p.ionConcentration, 1e-12, 10.0);
+        visit("valence", p.valence, 1, 4);
+        visit("relativePermittivity", p.relativePermittivity, 1.0, 1e3);
+        visit("temperature", p.temperature, 1.0, 1e4);
+    }
+
     DoubleLayer() : DoubleLayer(Params{}) {}
     // Throws std::invalid_argument on a non-positive concentration,
     // valence, permittivity or temperature, or a negative minimumGap.
     explicit DoubleLayer(const Params& params);
+
+    // The pair law interface (PairLaw.hpp): central, no per-bead data.
+    using Evaluator = DoubleLayer;
+    const Evaluator& evaluator(const PairScene&) const { return *this; }
+    static double auditForce(const Params& p, const AuditScene& scene, double r)
+    {
+        const double a = 0.5 * scene.diameter;
+        return std::abs(DoubleLayer(p).radialForce(r, a, a));
+    }
 
     const Params& params() const { return p_; }
     double debyeLength() const { return 1.0 / kappa_; } // lambda_D, m

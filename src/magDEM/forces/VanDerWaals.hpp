@@ -32,6 +32,8 @@
 // Documentation: doc/models/vanDerWaals.md
 #pragma once
 
+#include "magDEM/forces/PairLaw.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -39,14 +41,31 @@ namespace magDEM {
 
 struct VanDerWaals {
     static constexpr const char* name = "vanDerWaals";
+    static constexpr const char* auditLabel = "vanDerWaals";
 
     struct Params {
         double hamaker = 1e-20;   // H_0, J
         double minimumGap = 1e-9; // a_0, m: Born cut, smallest gap used
     };
 
+    template <class P, class Visit>
+    static void visitParameters(P& p, Visit&& visit)
+    {
+        visit("hamaker", p.hamaker, 0.0, 1e-17);
+        visit("minimumGap", p.minimumGap, 1e-12, 1e-6);
+    }
+
     VanDerWaals() = default;
     explicit VanDerWaals(const Params& params) : p_(params) {}
+
+    // The pair law interface (PairLaw.hpp): central, no per-bead data.
+    using Evaluator = VanDerWaals;
+    const Evaluator& evaluator(const PairScene&) const { return *this; }
+    static double auditForce(const Params& p, const AuditScene& scene, double r)
+    {
+        const double a = 0.5 * scene.diameter;
+        return std::abs(VanDerWaals(p).radialForce(r, a, a));
+    }
 
     const Params& params() const { return p_; }
 

@@ -1,6 +1,5 @@
 #include "magDEM/scene/ForceAudit.hpp"
 
-#include "magDEM/forces/Dipole.hpp"
 #include "magDEM/forces/External.hpp"
 #include "magDEM/magnetisation/MagnetisationFactory.hpp"
 
@@ -8,6 +7,7 @@
 #include <cmath>
 #include <iomanip>
 #include <ostream>
+#include <type_traits>
 
 namespace magDEM {
 
@@ -33,8 +33,7 @@ ForceAudit auditForces(const SceneSettings& s, double d, Index particleCount)
     audit.fluxDensity = s.field.fluxDensity;
     audit.massMagnetisation = makeMagnetisationLaw(s.magnetisationLaw, s.magnetisation)->massMagnetisation(s.field.fluxDensity);
     audit.liquidSpeed = s.auditLiquidSpeed;
-    const double a = 0.5 * d;
-    const double rContact = d + s.vanDerWaals.minimumGap;
+    const double rContact = d + s.pairLaw<VanDerWaals>().params.minimumGap; // the Born cut a_0
     const double rCut = s.neighbours.cutoffDiameters * d;
     audit.cutoff = rCut;
     const auto& m = s.models;
@@ -48,18 +47,16 @@ ForceAudit auditForces(const SceneSettings& s, double d, Index particleCount)
     audit.dragAtLiquidSpeed = stokes.coefficient(d) * s.auditLiquidSpeed;
     audit.rows.push_back({"drag", m.drag, audit.dragAtLiquidSpeed, 0.0});
 
-    const VanDerWaals vdw(s.vanDerWaals);
-    audit.rows.push_back({"vanDerWaals", m.vanDerWaals, std::abs(vdw.radialForce(rContact, a, a)),
-                          std::abs(vdw.radialForce(rCut, a, a))});
-    const DoubleLayer dl(s.doubleLayer);
-    audit.rows.push_back({"doubleLayer", m.doubleLayer, std::abs(dl.radialForce(rContact, a, a)),
-                          std::abs(dl.radialForce(rCut, a, a))});
-    const Dipole dipole;
-    const double moment = Dipole::moment(d, s.solidDensity, s.dipoleMagnetisationFraction * audit.massMagnetisation);
-    const Vec3 up = s.field.direction;
-    audit.rows.push_back({"dipole (head to tail)", m.dipole,
-                          dipole.forceAligned(rContact * up, moment, moment, up).norm(),
-                          dipole.forceAligned(rCut * up, moment, moment, up).norm()});
+    AuditScene scene;
+    scene.diameter = d;
+    scene.solidDensity = s.solidDensity;
+    scene.dipoleMagnetisation = s.dipoleMagnetisationFraction * audit.massMagnetisation;
+    scene.fieldDirection = s.field.direction;
+    forEachLawSetting(s.pairLaws, [&](const auto& setting) {
+        using Law = typename std::decay_t<decltype(setting)>::Law;
+        audit.rows.push_back({Law::auditLabel, setting.on, Law::auditForce(setting.params, scene, rContact),
+                              Law::auditForce(setting.params, scene, rCut)});
+    });
     audit.rows.push_back(
         {"cake load", m.contact, cakeLoad(s, d, audit.massMagnetisation, particleCount), 0.0});
     return audit;

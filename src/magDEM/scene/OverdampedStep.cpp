@@ -33,8 +33,7 @@ Vec3 tangentialPart(const Vec3& v, const Vec3& n) { return v - v.dot(n) * n; }
 void Simulation::computeExplicitForces()
 {
     std::copy(externalForce_.begin(), externalForce_.end(), particles_.force.begin());
-    const auto& m = settings_.models;
-    if (m.vanDerWaals || m.doubleLayer || m.dipole) addPairForces(false);
+    if (settings_.anyPairLawOn()) addPairForces(false);
 }
 
 void Simulation::collectContactNetwork()
@@ -89,28 +88,28 @@ void Simulation::collectContactNetwork()
             if (gap < nearGap) nearPairs_.push_back({i, filterMediumGap, Vec3::Zero(), gap});
             if (contact && gap < 0.0) {
                 const auto c = uniform ? uniform->wall : contact_.wallCoefficients(a, p.mass[i]);
-                Vec3 xi = wallHistory_[i];
+                Vec3 xi = walls_.springs()[i];
                 const Contact::Linearised l = contact_.linearised(c, Vec3::UnitZ(), -gap, xi,
                                                                   settings_.walls.filterMediumSliding);
                 particles_.force[i] += l.force;
                 network_.push_back({i, NetworkContact::wall, Vec3::UnitZ(), l.normalStiffness,
                                     l.normalDamping, l.tangentialStiffness, l.tangentialDamping,
-                                    Vec3::Zero(), xi, &wallHistory_[i], -gap});
+                                    Vec3::Zero(), xi, &walls_.springs()[i], -gap});
                 maxOverlapRatio_ = std::max(maxOverlapRatio_, -gap / contact_.wallAllowedOverlap(a));
-            } else if (springSet(wallHistory_[i])) {
-                wallHistory_[i].setZero();
+            } else if (springSet(walls_.springs()[i])) {
+                walls_.springs()[i].setZero();
             }
         }
         if (surface) {
             const double gap = box.hi.z() - z - a;
             if (gap < nearGap) nearPairs_.push_back({i, liquidSurfaceGap, Vec3::Zero(), gap});
             if (contact && gap < 0.0) {
-                const auto c = uniform ? uniform->surface : surfaceContact_.wallCoefficients(a, p.mass[i]);
+                const auto c = uniform ? uniform->surface : walls_.surface().wallCoefficients(a, p.mass[i]);
                 Vec3 none = Vec3::Zero(); // frictionless
-                const Contact::Linearised l = surfaceContact_.linearised(c, -Vec3::UnitZ(), -gap, none, false);
+                const Contact::Linearised l = walls_.surface().linearised(c, -Vec3::UnitZ(), -gap, none, false);
                 particles_.force[i] += l.force;
                 network_.push_back({i, NetworkContact::wall, -Vec3::UnitZ(), l.normalStiffness,
-                                    l.normalDamping, 0.0, 0.0, surfaceVelocity_ * Vec3::UnitZ(),
+                                    l.normalDamping, 0.0, 0.0, walls_.surfaceVelocity() * Vec3::UnitZ(),
                                     Vec3::Zero(), nullptr, -gap});
             }
         }
@@ -131,7 +130,7 @@ double Simulation::stepControlRatio(double dt) const
         if (near.j == filterMediumGap)
             change = dxi.z();
         else if (near.j == liquidSurfaceGap)
-            change = surfaceVelocity_ * dt - dxi.z();
+            change = walls_.surfaceVelocity() * dt - dxi.z();
         else
             change = (near.rij + dxi - displacement_[near.j]).norm() - near.rij.norm();
         ratio = std::max(ratio, std::abs(change) / gapLimit);
@@ -174,7 +173,7 @@ double Simulation::overdampedStep(double longest)
             what << "the implicit step fell below " << shortest << " s ("
                  << (solved ? "a near gap or a stride changed too much" : "the linear solver did not converge")
                  << ")";
-            reportInstability(worst, what.str());
+            stability::report(*this, worst, what.str());
         }
     }
 }
@@ -191,7 +190,7 @@ void Simulation::acceptOverdampedStep(double dt)
         particles_.position[i] += displacement_[i];
         particles_.velocity[i] = displacement_[i] / dt;
     }
-    settings_.domain.hi.z() += surfaceVelocity_ * dt;
+    settings_.domain.hi.z() += walls_.surfaceVelocity() * dt;
     wrapPositions();
     timeStep_ = dt;
     time_ += dt;

@@ -5,24 +5,21 @@
 
 #include "magDEM/core/Domain.hpp"
 #include "magDEM/forces/Contact.hpp"
-#include "magDEM/forces/DoubleLayer.hpp"
-#include "magDEM/forces/VanDerWaals.hpp"
+#include "magDEM/forces/PairLawRegistry.hpp"
 #include "magDEM/magnetisation/MagnetisationFactory.hpp"
 
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace magDEM {
 
-// Which force models a scene uses. A model that is off costs nothing: no
-// pair loop runs for a switched-off pair force.
+// Which one-body and contact models a scene uses (the pair laws acting
+// across a gap: SceneSettings::pairLaws). A model that is off costs nothing.
 struct ModelSelection {
     bool gravity = true;          // (S1) gravity and buoyancy
     bool drag = true;             // (S2) linear drag against the liquid
     bool magneticGradient = true; // (S3) external gradient force
-    bool vanDerWaals = true;      // (S5)
-    bool doubleLayer = true;      // (S4)
-    bool dipole = true;           // (S6)
     bool contact = true;          // (S7)-(S11) particle-particle and walls
 };
 
@@ -66,8 +63,10 @@ struct SceneSettings {
     std::string magnetisationLaw = "langevin"; // see magnetisationLawNames()
     MagnetisationSettings magnetisation;       // parameters of each law
     double dipoleMagnetisationFraction = 0.39; // M_eff / M for (S6)
-    VanDerWaals::Params vanDerWaals;
-    DoubleLayer::Params doubleLayer;
+    // The pair laws acting across a gap, one entry per row of the registry
+    // (PairLawRegistry.hpp): on or off, and their parameters. A law that is
+    // off runs no stage of the pair loop.
+    PairLawSettings pairLaws;
     Contact::Params contact;
     // Rotation of the spheres (doc/models/rotation.md): angular velocities
     // integrated from the contact torques, the contact velocity includes
@@ -87,6 +86,21 @@ struct SceneSettings {
     // the count only through the order of the force sums (round-off), and
     // are reproducible for a fixed count.
     int threads = 1;
+
+    template <class Law>
+    LawSetting<Law>& pairLaw() { return std::get<LawSetting<Law>>(pairLaws); }
+    template <class Law>
+    const LawSetting<Law>& pairLaw() const { return std::get<LawSetting<Law>>(pairLaws); }
+    // Whether any pair law acting across a gap is on (the pair cut-off then
+    // reaches beyond contact).
+    bool anyPairLawOn() const
+    {
+        return std::apply([](const auto&... law) { return (law.on || ...); }, pairLaws);
+    }
+    void switchOffPairLaws()
+    {
+        std::apply([](auto&... law) { ((law.on = false), ...); }, pairLaws);
+    }
 };
 
 } // namespace magDEM

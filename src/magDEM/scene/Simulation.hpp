@@ -1,35 +1,32 @@
 // magDEM: a scene in motion. Owns the particles, the neighbour list with the
-// contact history, the integrator and the active force laws; advances the
-// trajectory step by step and stops with a diagnosis when it goes unstable.
+// contact history, the integrator, the walls and the active force laws;
+// advances the trajectory step by step and stops with a diagnosis
+// (StabilityMonitor.hpp) when it goes unstable.
 #pragma once
 
 #include "magDEM/core/Particles.hpp"
 #include "magDEM/forces/Contact.hpp"
-#include "magDEM/forces/Dipole.hpp"
-#include "magDEM/forces/DoubleLayer.hpp"
-#include "magDEM/forces/VanDerWaals.hpp"
+#include "magDEM/forces/PairLawRegistry.hpp"
 #include "magDEM/integrators/Integrator.hpp"
 #include "magDEM/integrators/OverdampedSolver.hpp"
 #include "magDEM/magnetisation/MagnetisationFactory.hpp"
 #include "magDEM/neighbour/NeighbourList.hpp"
+#include "magDEM/scene/PairForceDriver.hpp"
 #include "magDEM/scene/SceneSettings.hpp"
 #include "magDEM/scene/SimulationState.hpp"
+#include "magDEM/scene/StabilityMonitor.hpp"
+#include "magDEM/scene/Walls.hpp"
 
+#include <array>
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace magDEM {
 
-// Thrown when the trajectory becomes unphysical; the message names the
-// particle, the force model, the step and a remedy.
 struct UniformPair; // PairKernel.hpp
-
-class InstabilityError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
 
 class Simulation {
 public:
@@ -84,23 +81,21 @@ public:
     double pairCutoff() const { return cutoffDistance_; }        // [m], largest pair
     const LinearDrag& drag() const { return drag_; }
     // Whether SceneSettings::threads > 1 is possible (magDEM built with OpenMP).
-    static bool threadsSupported();
+    static bool threadsSupported() { return PairForceDriver::threadsSupported(); }
 
     // Total force model by model on particle i at the current state
-    // (diagnosis and audits; not used in the time loop).
+    // (diagnosis and audits; not used in the time loop). pairLaws: one per
+    // row of the registry (PairLawRegistry.hpp), in its order.
     struct ForceBreakdown {
-        Vec3 gravity, magneticGradient, drag, vanDerWaals, doubleLayer, dipole, contact, walls;
+        Vec3 gravity, magneticGradient, drag;
+        std::array<Vec3, pairLawCount> pairLaws;
+        Vec3 contact, walls;
     };
     ForceBreakdown forceBreakdown(Index i) const;
 
 private:
     void computeForces();
     void addPairForces(bool withContact); // the active pair laws, contact if withContact
-    void addWallForces();
-    void collectWallCandidates();
-    // Filter medium and liquid surface on particle i; updates its history
-    // and, with rotation, adds the wall's torque to `torque`.
-    Vec3 wallForceOn(Index i, Vec3& filterHistory, Vec3& torque) const;
     void wrapPositions();
     // After a step: the slow cadence (spatial sort and rebuild) every
     // slowInterval steps, else a rebuild when the list may miss a pair.
@@ -110,8 +105,6 @@ private:
     void checkStateFits(const State& state) const;
     void updateMagnetisation();
     void checkStability() const;
-    void checkStrides() const; // reports a non-finite position or velocity, or a stride > d/2
-    [[noreturn]] void reportInstability(Index i, const std::string& what) const;
     void useTimeStep(double dt);
     // overdampedImplicit (OverdampedStep.cpp): one accepted step of at most
     // `longest`; returns its length.
@@ -120,7 +113,6 @@ private:
     void collectContactNetwork();   // contacts and near pairs at the start of the step
     double stepControlRatio(double dt) const; // (O5): <= 1 accepts the trial displacements
     void acceptOverdampedStep(double dt);
-    std::string instabilityRemedies(const std::string& largestModel) const;
 
     SceneSettings settings_;
     Particles particles_;
@@ -128,31 +120,31 @@ private:
     std::unique_ptr<Integrator> integrator_;
     std::unique_ptr<MagnetisationLaw> magnetisationLaw_;
 
-    VanDerWaals vanDerWaals_;
-    DoubleLayer doubleLayer_;
-    Dipole dipole_;
+    // The pair laws acting across a gap: an instance of every row of the
+    // registry (used when on in settings_.pairLaws).
+    template <class List>
+    struct LawsOf;
+    template <class... Laws>
+    struct LawsOf<LawList<Laws...>> {
+        using type = std::tuple<Laws...>;
+    };
+    LawsOf<PairLawTypes>::type pairLaws_;
     Contact contact_;
-    Contact surfaceContact_; // the liquid surface: frictionless
+    Walls walls_;
     // Monodisperse scene: the contact constants of every pair and of the
     // walls, computed once (nullptr when diameters or masses differ).
     std::unique_ptr<UniformPair> uniformPair_;
+    PairForceDriver pairForces_;
 
     LinearDrag drag_;
     std::vector<Vec3> externalForce_;   // gravity + magnetic gradient, per particle
     std::vector<double> moment_;        // dipole moment magnitude [A m^2]
-    std::vector<Vec3> wallHistory_;     // tangential spring at the filter medium
-    std::vector<Index> wallCandidates_; // the particles that may touch a wall (collectWallCandidates)
-    std::int64_t wallCandidatesBuild_ = -1; // neighbour-list build they were collected at
-    double wallCandidatesSurface_ = 0.0;    // liquid-surface height then [m]
-    std::vector<Vec3> threadForce_;     // pair forces of threads 1, 2, ... (threads > 1)
-    std::vector<Vec3> threadTorque_;    // their pair torques (threads > 1, rotation)
 
     double magnetisation_ = 0.0;
     double cutoffFactor_ = 0.0;   // pair cut-off / (a_i + a_j)
     double cutoffDistance_ = 0.0;
     double timeStep_ = 0.0;
     double stepBound_ = 0.0;
-    double surfaceVelocity_ = 0.0; // of the liquid surface wall [m/s]
     double time_ = 0.0;
     long steps_ = 0;
     double maxOverlapRatio_ = 0.0; // largest overlap / allowed overlap of the last evaluation

@@ -19,13 +19,13 @@ Simulation::State Simulation::state() const
     s.solverIterations = solverIterations_;
     s.largestOverlapRatio = largestOverlapRatio_;
     s.surfaceHeight = settings_.domain.hi.z();
-    s.surfaceVelocity = surfaceVelocity_;
+    s.surfaceVelocity = walls_.surfaceVelocity();
     s.listSurfaceHeight = neighbours_->buildDomain().hi.z();
     s.listBuilds = neighbours_->rebuildCount();
     s.id = particles_.id;
     s.force = particles_.force;
     s.torque = particles_.torque;
-    s.wallSpring = wallHistory_;
+    s.wallSpring = walls_.springs();
     s.listPosition = neighbours_->buildPositions(); // built in the current order
     s.liquidVelocity = drag_.liquidVelocity;
     s.dragCoefficient = drag_.coefficient;
@@ -60,7 +60,7 @@ void Simulation::setState(const State& s)
 
     particles_.force = s.force;
     particles_.torque = s.torque;
-    wallHistory_ = s.wallSpring;
+    walls_.springs() = s.wallSpring;
     drag_.liquidVelocity = s.liquidVelocity;
     drag_.coefficient = s.dragCoefficient;
     time_ = s.time;
@@ -71,7 +71,7 @@ void Simulation::setState(const State& s)
     solverIterations_ = s.solverIterations;
     largestOverlapRatio_ = s.largestOverlapRatio;
     settings_.domain.hi.z() = s.surfaceHeight;
-    surfaceVelocity_ = s.surfaceVelocity;
+    walls_.setSurfaceVelocity(s.surfaceVelocity);
 
     // the list of the last build, not one at the current positions: the
     // same pairs in the same order and the same next rebuild
@@ -80,7 +80,7 @@ void Simulation::setState(const State& s)
     Domain listDomain = settings_.domain;
     listDomain.hi.z() = s.listSurfaceHeight;
     neighbours_->restore(atBuild, listDomain, s.listBuilds, s.pairSprings);
-    wallCandidatesBuild_ = -1; // collected again at the next evaluation
+    walls_.forgetCandidates(); // collected again at the next evaluation
     if (integrator_) integrator_->setHistory(s.integrator);
 }
 

@@ -32,7 +32,8 @@ SceneSettings column(double forceScale)
     s.domain.lo = Vec3(0.0, 0.0, 0.0);
     s.domain.hi = Vec3(4e-5, 4e-5, 2e-4);
     s.models = ModelSelection{};
-    s.models.magneticGradient = s.models.vanDerWaals = s.models.doubleLayer = s.models.dipole = false;
+    s.models.magneticGradient = false;
+    s.switchOffPairLaws();
     s.walls.filterMedium = true;
     s.walls.liquidSurface = false;
     s.contact.forceScale = forceScale;
@@ -80,7 +81,7 @@ double gapAfter(double h0, double duration, double gapStepFraction)
 {
     SceneSettings s = column(2e-9);
     s.models.gravity = false;
-    s.models.vanDerWaals = true;
+    s.pairLaw<VanDerWaals>().on = true;
     s.models.contact = false;
     s.walls.filterMedium = false;
     s.integration.gapStepFraction = gapStepFraction;
@@ -163,9 +164,9 @@ TEST(Overdamped, AdhesiveContactAtRestStaysAtRestAtTheLargeStep)
     // more than 1e-9 delta*: no drift, no oscillation.
     SceneSettings s = column(0.0);
     s.models.gravity = false;
-    s.models.vanDerWaals = true;
+    s.pairLaw<VanDerWaals>().on = true;
     s.walls.filterMedium = false;
-    const VanDerWaals vdw(s.vanDerWaals);
+    const VanDerWaals vdw(s.pairLaw<VanDerWaals>().params);
     s.contact.forceScale = std::abs(vdw.radialForce(d, a, a));
     const double delta = s.contact.allowedOverlapFraction * d;
     Particles p;
@@ -238,7 +239,7 @@ struct Bed {
 Bed smallCake(const std::string& integrator, unsigned seed)
 {
     SceneSettings s = column(2e-9);
-    s.models.vanDerWaals = true;
+    s.pairLaw<VanDerWaals>().on = true;
     s.integration.integrator = integrator;
     std::mt19937_64 random(seed);
     std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -25,7 +25,8 @@ SceneSettings bedScene(const std::string& integrator)
     SceneSettings s;
     s.domain.hi = Vec3(4e-5, 4e-5, 6e-5);
     s.models = ModelSelection{};
-    s.models.magneticGradient = s.models.doubleLayer = s.models.dipole = false;
+    s.models.magneticGradient = false;
+    s.pairLaw<DoubleLayer>().on = s.pairLaw<Dipole>().on = false;
     s.walls.filterMedium = s.walls.liquidSurface = true;
     s.contact.forceScale = 2e-9;
     s.integration.integrator = integrator;

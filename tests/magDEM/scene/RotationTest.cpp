@@ -24,7 +24,7 @@ SceneSettings drySpheres(double mu)
     s.solidDensity = 2500.0;
     s.models = ModelSelection{};
     s.models.drag = s.models.magneticGradient = false;
-    s.models.vanDerWaals = s.models.doubleLayer = s.models.dipole = false;
+    s.switchOffPairLaws();
     s.contact.stiffness = Contact::Stiffness::youngsModulus;
     s.contact.youngsModulus = 5e6;
     s.contact.poissonRatio = 0.3;
@@ -143,7 +143,7 @@ TEST(Rotation, SpinDecaysExactlyUnderRotationalStokesDrag)
     s.domain.hi = Vec3(4e-5, 4e-5, 4e-5);
     s.models = ModelSelection{};
     s.models.gravity = s.models.magneticGradient = s.models.contact = false;
-    s.models.vanDerWaals = s.models.doubleLayer = s.models.dipole = false;
+    s.switchOffPairLaws();
     s.walls.filterMedium = s.walls.liquidSurface = false;
     s.integration.timeStep = 1e-6;
     s.rotation = true;

@@ -101,7 +101,7 @@ double restitution(const std::string& integrator, double impactSpeed, double dam
                    double dtOverContactTime)
 {
     SceneSettings s = pairForcesOnly(0.0);
-    s.models.vanDerWaals = s.models.doubleLayer = s.models.dipole = false;
+    s.switchOffPairLaws();
     s.contact.dampingCoefficient = dampingCoefficient;
     s.contact.muStatic = s.contact.muDynamic = 0.0;
     s.integration.integrator = integrator;
@@ -155,8 +155,8 @@ double wallOscillationEnergyError(const std::string& scheme, double stepsPerPeri
     SceneSettings s;
     s.domain.hi = Vec3(4e-5, 4e-5, 4e-5);
     s.models = ModelSelection{};
-    s.models.drag = s.models.magneticGradient = s.models.vanDerWaals = s.models.doubleLayer = false;
-    s.models.dipole = false;
+    s.models.drag = s.models.magneticGradient = false;
+    s.switchOffPairLaws();
     s.walls.liquidSurface = false;
     s.contact.dampingCoefficient = 0.0;
     s.gravity = Vec3(0.0, 0.0, -1e5); // body force ~ F_max / 20

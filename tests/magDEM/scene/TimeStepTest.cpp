@@ -30,7 +30,8 @@ SceneSettings driftingBead()
     s.domain.lo = Vec3(0.0, 0.0, 0.0);
     s.domain.hi = Vec3(4e-5, 4e-5, 1e-3);
     s.models = ModelSelection{};
-    s.models.magneticGradient = s.models.vanDerWaals = s.models.doubleLayer = s.models.dipole = false;
+    s.models.magneticGradient = false;
+    s.switchOffPairLaws();
     s.models.contact = false;
     s.walls.filterMedium = s.walls.liquidSurface = false;
     return s;

@@ -1,0 +1,137 @@
+#include "magDEM/scene/StabilityMonitor.hpp"
+
+#include "magDEM/forces/PairLawRegistry.hpp"
+#include "magDEM/scene/Simulation.hpp"
+#include "magDEM/scene/TimeStepBounds.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+namespace magDEM {
+
+namespace {
+
+// Overlaps this many times the allowed one are taken as a blown-up step.
+constexpr double unstableOverlapRatio = 20.0;
+
+std::string remedies(const Simulation& sim, const std::string& largestModel)
+{
+    // Only remedies the case has not taken (doc/theory/integrators.md).
+    const SceneSettings& settings = sim.settings();
+    const auto& integration = settings.integration;
+    std::ostringstream r;
+    r << " Remedies: ";
+    if (isOverdamped(integration.integrator)) {
+        r << "lower integration/gapStepFraction (now " << integration.gapStepFraction
+          << ", last step " << sim.timeStep() << " s), or use integrator exponentialVerlet (inertial)";
+    } else if (integration.timeStep > 0.0) {
+        const TimeStepBounds bounds = timeStepBounds(settings, sim.particles());
+        r << "integration/timeStep " << integration.timeStep << " s is set by hand; set it to 0"
+          << " for the automatic step (" << bounds.automatic() << " s here, limited by "
+          << bounds.limitingBound() << ") or below it";
+    } else {
+        r << "lower integration/timeStepFactor (now " << integration.timeStepFactor << ", step "
+          << sim.timeStep() << " s)";
+    }
+    if (integration.integrator == "ABM3") r << "; use integrator exponentialVerlet (drag integrated exactly)";
+    if (largestModel == "contact" || largestModel == "walls") {
+        const auto& c = settings.contact;
+        r << "; the contacts are too soft for the load: raise contact ";
+        if (c.stiffness == Contact::Stiffness::forceScale)
+            r << "forceScale (now " << c.forceScale << " N)";
+        else
+            r << "youngsModulus (now " << c.youngsModulus << " Pa)";
+    }
+    r << ".";
+    return r.str();
+}
+
+} // namespace
+
+namespace stability {
+
+void checkStrides(const Simulation& sim)
+{
+    const Particles& p = sim.particles();
+    for (Index i = 0; i < p.size(); ++i)
+        if (!p.position[i].allFinite()) report(sim, i, "non-finite position");
+    double worstStride = 0.0;
+    Index worst = 0;
+    for (Index i = 0; i < p.size(); ++i) {
+        const double stride = p.velocity[i].norm() * sim.timeStep() / p.diameter[i];
+        if (!(stride <= worstStride)) { worstStride = stride; worst = i; } // catches NaN
+    }
+    if (!std::isfinite(worstStride)) report(sim, worst, "non-finite velocity");
+    if (worstStride > 0.5) {
+        std::ostringstream what;
+        what << "moved " << worstStride << " diameters in one step";
+        report(sim, worst, what.str());
+    }
+}
+
+void checkOverlaps(const Simulation& sim, double largestRatio)
+{
+    if (largestRatio < unstableOverlapRatio) return;
+    const Particles& p = sim.particles();
+    const NeighbourList& list = sim.neighbourList();
+    const Domain& box = sim.domain();
+    const Contact contact(sim.settings().contact);
+    Index worst = 0;
+    double worstOverlap = 0.0, worstRatio = -1.0;
+    const auto consider = [&](Index i, double overlap, double allowed) {
+        if (overlap / allowed > worstRatio) {
+            worstRatio = overlap / allowed;
+            worstOverlap = overlap;
+            worst = i;
+        }
+    };
+    // Every touching pair is in the list (it is rebuilt before a pair can
+    // close unseen), and only beads near the medium touch it.
+    const auto& offsets = list.offsets();
+    const auto& neighbours = list.neighbours();
+    for (Index i = 0; i < p.size(); ++i) {
+        const double ai = 0.5 * p.diameter[i];
+        for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
+            const Index j = neighbours[k];
+            const double aj = 0.5 * p.diameter[j];
+            const double overlap = ai + aj - box.minimumImage(p.position[i] - p.position[j]).norm();
+            consider(i, overlap, contact.allowedOverlap(ai, aj));
+        }
+        if (sim.settings().walls.filterMedium)
+            consider(i, ai - (p.position[i].z() - box.lo.z()), contact.wallAllowedOverlap(ai));
+    }
+    std::ostringstream what;
+    what << "contact overlap " << worstOverlap << " m, " << worstRatio << " times the allowed overlap";
+    report(sim, worst, what.str());
+}
+
+void report(const Simulation& sim, Index i, const std::string& what)
+{
+    const Simulation::ForceBreakdown b = sim.forceBreakdown(i);
+    std::vector<std::pair<std::string, Vec3>> parts = {
+        {"gravity", b.gravity}, {"magneticGradient", b.magneticGradient}, {"drag", b.drag}};
+    const auto names = pairLawNames();
+    for (std::size_t law = 0; law < pairLawCount; ++law) parts.emplace_back(names[law], b.pairLaws[law]);
+    parts.emplace_back("contact", b.contact);
+    parts.emplace_back("walls", b.walls);
+    std::string largest = "none";
+    double largestNorm = -1.0;
+    for (const auto& [name, f] : parts) {
+        const double norm = f.allFinite() ? f.norm() : std::numeric_limits<double>::infinity();
+        if (norm > largestNorm) { largestNorm = norm; largest = name; }
+    }
+    const Particles& p = sim.particles();
+    std::ostringstream msg;
+    msg << "magDEM: unstable at step " << sim.stepCount() << " (t = " << sim.time() << " s): particle id "
+        << p.id[i] << " at (" << p.position[i].transpose() << "): " << what
+        << "; largest force model on it: " << largest << " (" << largestNorm << " N)."
+        << remedies(sim, largest);
+    throw InstabilityError(msg.str());
+}
+
+} // namespace stability
+
+} // namespace magDEM
