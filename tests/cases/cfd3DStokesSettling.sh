@@ -69,7 +69,6 @@ cfd3DProps
 {
     pressureDifference 0;
     mediumResistance 1e9;
-    nCorrectors 3;
     tortuosity 1;
     smoothing $smoothing;
     smoothingLength $SMOOTHING_LENGTH;

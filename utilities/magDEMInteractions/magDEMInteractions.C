@@ -25,6 +25,7 @@ Usage
 #include "OFstream.H"
 #include "readMagDEMSettings.H"
 #include "flowModel.H"
+#include "magDEMAdapter.H"
 
 #include "magDEM/forces/Contact.hpp"
 #include "magDEM/forces/Dipole.hpp"
@@ -79,7 +80,7 @@ int main(int argc, char *argv[])
     if (args.found("B"))
     {
         s.field.fluxDensity = args.get<scalar>("B");
-        if (!args.found("gradB")) s.field.gradient = 38.2*s.field.fluxDensity;
+        if (!args.found("gradB")) s.field.gradient = magDEMInput::referenceGradientPerTesla*s.field.fluxDensity;
     }
     if (args.found("gradB")) s.field.gradient = args.get<scalar>("gradB");
 
@@ -91,18 +92,11 @@ int main(int argc, char *argv[])
     const autoPtr<flowModel> flow(flowModel::New(mesh, dict));
     s.auditLiquidSpeed = flow->characteristicSpeed();
     s.auditCakePressure = flow->cakePressure(particles.size(), d);
-    magDEM::ForceAudit audit;
-    try
+    const magDEM::ForceAudit audit = magDEMAdapter::guarded(dict, "audit the forces", [&]
     {
         s.contact.forceScale = magDEM::resolveForceScale(s, d, particles.size());
-        audit = magDEM::auditForces(s, d, particles.size());
-    }
-    catch (const std::exception& e)
-    {
-        FatalErrorInFunction
-            << "The force audit of constant/magDEMProperties failed: " << e.what()
-            << exit(FatalError);
-    }
+        return magDEM::auditForces(s, d, particles.size());
+    });
     std::ostringstream table;
     audit.print(table);
     Info<< table.str().c_str() << endl;

@@ -1,6 +1,7 @@
 #include "cakeState.H"
 #include "magDEMCloud.H"
 #include "dictionaryChecks.H"
+#include "magDEMAdapter.H"
 #include "volFields.H"
 
 #include <cmath>
@@ -32,7 +33,7 @@ Foam::meshVoxels::meshVoxels(const fvMesh& mesh, const magDEM::Domain& domain)
     }
     grid_ = magDEM::VoxelGrid::make
     (
-        magDEM::Vec3(bb.min().x(), bb.min().y(), bb.min().z()),
+        magDEMAdapter::toVec3(bb.min()),
         count,
         magDEM::Vec3(length.x()/count[0], length.y()/count[1], length.z()/count[2]),
         domain
@@ -126,11 +127,14 @@ magDEM::DepositCake Foam::analyseDeposit
     const magDEM::DepositCakeSettings& settings
 )
 {
-    return magDEM::analyseDeposit
-    (
-        particles, scene.domain, grid,
-        depositReferenceSpeed(filtrateVelocity, scene, particles), settings
-    );
+    return magDEMAdapter::guarded("analysing the cake", [&]
+    {
+        return magDEM::analyseDeposit
+        (
+            particles, scene.domain, grid,
+            depositReferenceSpeed(filtrateVelocity, scene, particles), settings
+        );
+    });
 }
 
 

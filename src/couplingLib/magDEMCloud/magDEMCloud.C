@@ -4,6 +4,7 @@
 #include "resolvedSettings.H"
 #include "revision.H"
 #include "caseTable.H"
+#include "magDEMAdapter.H"
 #include "Time.H"
 #include "Switch.H"
 
@@ -12,34 +13,6 @@
 #include "magDEM/scene/ForceAudit.hpp"
 
 #include <sstream>
-
-namespace
-{
-
-// Run a DEM call; turn its exceptions into OpenFOAM fatal errors.
-template<class Call>
-void guarded(const char* what, Call&& call)
-{
-    try
-    {
-        call();
-    }
-    catch (const magDEM::InstabilityError& e)
-    {
-        FatalErrorInFunction
-            << "magDEM became unstable while " << what << ":" << Foam::nl
-            << e.what() << Foam::exit(Foam::FatalError);
-    }
-    catch (const std::exception& e)
-    {
-        FatalErrorInFunction
-            << "magDEM error while " << what << ": " << e.what()
-            << Foam::exit(Foam::FatalError);
-    }
-}
-
-} // End anonymous namespace
-
 
 namespace Foam
 {
@@ -63,7 +36,7 @@ void Foam::magDEMCloud::continueFrom(const fileName& engineState)
 {
     if (isFile(engineState))
     {
-        guarded("reading the engine state", [&]
+        magDEMAdapter::guarded("reading the engine state", [&]
         {
             simulation_->setState(magDEM::readEngineState(engineState));
         });
@@ -108,7 +81,7 @@ Foam::magDEMCloud::magDEMCloud
     if (continuing)
     {
         Info<< "magDEM: continuing from " << restart << endl;
-        guarded("reading the particle state", [&]
+        magDEMAdapter::guarded("reading the particle state", [&]
         {
             particles = magDEM::readParticleState(restart, settings.solidDensity);
         });
@@ -129,7 +102,7 @@ Foam::magDEMCloud::magDEMCloud
     }
 
     settings.auditCakePressure = flow.cakePressure(particles.size(), particles.meanDiameter());
-    guarded("building the scene", [&]
+    magDEMAdapter::guarded("building the scene", [&]
     {
         simulation_ = std::make_unique<magDEM::Simulation>(settings, std::move(particles));
     });
@@ -140,9 +113,16 @@ Foam::magDEMCloud::magDEMCloud
 
     const auto& sim = *simulation_;
 
+    audit_ = magDEMAdapter::guarded("auditing the forces", [&]
+    {
+        return magDEM::auditForces
+        (
+            sim.settings(), sim.particles().meanDiameter(), sim.particles().size()
+        );
+    });
     std::ostringstream audit;
-    magDEM::auditForces(sim.settings(), sim.particles().meanDiameter(), sim.particles().size()).print(audit);
-    const auto toVector = [](const magDEM::Vec3& v) { return vector(v.x(), v.y(), v.z()); };
+    audit_.print(audit);
+    using magDEMAdapter::toVector;
     Info<< "magDEM: " << sim.particles().size() << " particles in box "
         << toVector(sim.domain().lo) << " - " << toVector(sim.domain().hi)
         << " m (periodic x " << sim.domain().periodicX << ", y "
@@ -166,7 +146,7 @@ void Foam::magDEMCloud::recordSettings(const dictionary& dict, const flowModel& 
 
 void Foam::magDEMCloud::evolve(scalar deltaT)
 {
-    guarded("advancing the particles", [&] { simulation_->advance(deltaT); });
+    magDEMAdapter::guarded("advancing the particles", [&] { simulation_->advance(deltaT); });
 }
 
 
@@ -174,7 +154,7 @@ void Foam::magDEMCloud::writeParticles()
 {
     const fileName state(stateFile(mesh_.time(), mesh_.time().timeName()));
     mkDir(state.path());
-    guarded("writing the particles", [&]
+    magDEMAdapter::guarded("writing the particles", [&]
     {
         if (writer_)
         {
@@ -214,7 +194,7 @@ void Foam::magDEMCloud::report() const
 
 void Foam::magDEMCloud::setLiquidVelocity(const vector& u)
 {
-    simulation_->setLiquidVelocity(magDEM::Vec3(u.x(), u.y(), u.z()));
+    simulation_->setLiquidVelocity(magDEMAdapter::toVec3(u));
     liquidSpeed_ = mag(u);
 }
 
@@ -226,9 +206,10 @@ Foam::vector Foam::magDEMCloud::dragOnParticle(label i) const
     {
         return Zero;
     }
-    const magDEM::Vec3 f =
-        drag.coefficient[i]*(drag.liquidVelocity[i] - simulation_->particles().velocity[i]);
-    return vector(f.x(), f.y(), f.z());
+    return magDEMAdapter::toVector
+    (
+        drag.coefficient[i]*(drag.liquidVelocity[i] - simulation_->particles().velocity[i])
+    );
 }
 
 

@@ -36,6 +36,7 @@ SourceFiles
 #include "cakeState.H"
 
 #include "magDEM/io/VtkWriter.hpp"
+#include "magDEM/scene/ForceAudit.hpp"
 #include "magDEM/scene/Simulation.hpp"
 
 #include <memory>
@@ -55,6 +56,7 @@ class magDEMCloud
     //  (every processor holds all the particles; doc/ARCHITECTURE.md)
     std::unique_ptr<magDEM::VtkSeriesWriter> writer_;
     std::unique_ptr<meshVoxels> voxels_;
+    magDEM::ForceAudit audit_;    // of the scene at the start, printed then
     scalar liquidSpeed_ = 0;
     scalar filtrateVelocity_ = 0;
 
@@ -94,6 +96,9 @@ public:
 
     //- Report of the step: particles, substeps, neighbour pairs
     void report() const;
+
+    //- The force audit of the scene at the start
+    const magDEM::ForceAudit& audit() const { return audit_; }
 
     //- The mesh as the voxel grid of the cake analysis
     const meshVoxels& voxels() const { return *voxels_; }

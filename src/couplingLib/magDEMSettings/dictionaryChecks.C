@@ -175,3 +175,36 @@ void Foam::magDEMInput::unknownName
         << dict.name() << nl << "Valid " << key << " names: "
         << flatOutput(valid) << nl << exit(FatalIOError);
 }
+
+
+void Foam::magDEMInput::warnImplausible
+(
+    const dictionary& dict,
+    const word& key,
+    scalar value,
+    scalar lo,
+    scalar hi,
+    const char* unit
+)
+{
+    if (value >= lo && value <= hi) return;
+    WarningInFunction
+        << "Entry '" << key << "' of dictionary " << dict.name() << " is " << value << ' '
+        << unit << ", outside the plausible range [" << lo << ", " << hi << "] " << unit
+        << " of magnetic filtration: check its unit (SI). The run goes on." << endl;
+}
+
+
+void Foam::magDEMInput::refuseMovedEntry
+(
+    const dictionary& dict,
+    const word& key,
+    const string& newPlace
+)
+{
+    if (!dict.found(key)) return;
+    FatalIOErrorInFunction(dict)
+        << "Entry '" << key << "' of dictionary " << dict.name() << " ("
+        << dict.lookup(key) << ") is no longer read there: it is set in " << newPlace.c_str()
+        << " only; remove it and give its value there" << nl << exit(FatalIOError);
+}

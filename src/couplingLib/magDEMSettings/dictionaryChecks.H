@@ -53,6 +53,18 @@ void unknownName
     const dictionary& dict, const word& key, const word& given, const wordList& valid
 );
 
+//- A value outside the plausible range [lo, hi] of magnetic filtration
+//  (doc/userGuide/magDEMProperties.md, "Plausibility"): a warning naming
+//  the entry and the value, likely a unit slip; the run goes on
+void warnImplausible
+(
+    const dictionary& dict, const word& key, scalar value, scalar lo, scalar hi, const char* unit
+);
+
+//- An entry given in its old place: a fatal error naming the dictionary,
+//  the entry, its value and the one place that sets it now
+void refuseMovedEntry(const dictionary& dict, const word& key, const string& newPlace);
+
 } // End namespace magDEMInput
 } // End namespace Foam
 

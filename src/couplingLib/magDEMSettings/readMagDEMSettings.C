@@ -1,5 +1,7 @@
 #include "readMagDEMSettings.H"
 #include "dictionaryChecks.H"
+#include "magDEMAdapter.H"
+#include "materialProperties.H"
 #include "cyclicPolyPatch.H"
 #include "processorCyclicPolyPatch.H"
 #include "Switch.H"
@@ -9,7 +11,6 @@
 #include "magDEM/scene/Simulation.hpp"
 
 #include <algorithm>
-#include <stdexcept>
 #include <thread>
 
 namespace
@@ -20,7 +21,7 @@ using namespace Foam::magDEMInput;
 
 const scalar great = 1e300;
 
-magDEM::Vec3 toVec3(const vector& v) { return magDEM::Vec3(v.x(), v.y(), v.z()); }
+using magDEMAdapter::toVec3;
 
 wordList toWordList(const std::vector<std::string>& names)
 {
@@ -76,30 +77,13 @@ void readForceModels(const dictionary& dict, magDEM::ModelSelection& m)
     }
 }
 
-// Outside the plausible range of magnetic filtration (doc/userGuide/
-// magDEMProperties.md, "Plausibility"): a warning naming the entry and the
-// value, likely a unit slip; the run goes on, extremes stay runnable.
-void warnImplausible
-(
-    const dictionary& dict, const word& key, scalar value, scalar lo, scalar hi, const char* unit
-)
+// The material (read once, materialProperties) and gravity
+void readMaterial(const fvMesh& mesh, const dictionary& parent, magDEM::SceneSettings& s)
 {
-    if (value >= lo && value <= hi) return;
-    WarningInFunction
-        << "Entry '" << key << "' of dictionary " << dict.name() << " is " << value << ' '
-        << unit << ", outside the plausible range [" << lo << ", " << hi << "] " << unit
-        << " of magnetic filtration: check its unit (SI). The run goes on." << endl;
-}
-
-void readMaterial(const dictionary& parent, magDEM::SceneSettings& s)
-{
-    const dictionary dict(optionalDict(parent, "material"));
-    s.solidDensity = checkedScalar(dict, "solidDensity", 1.0, 1e5, s.solidDensity);
-    s.liquidDensity = checkedScalar(dict, "liquidDensity", 0.0, 1e5, s.liquidDensity);
-    s.viscosity = checkedScalar(dict, "viscosity", 1e-7, 1e3, s.viscosity);
-    warnImplausible(dict, "solidDensity", s.solidDensity, 500, 2e4, "kg/m^3");
-    warnImplausible(dict, "liquidDensity", s.liquidDensity, 500, 2e3, "kg/m^3");
-    warnImplausible(dict, "viscosity", s.viscosity, 1e-4, 1, "Pa s");
+    const materialProperties& material = materialProperties::New(mesh, parent);
+    s.solidDensity = material.solidDensity();
+    s.liquidDensity = material.liquidDensity();
+    s.viscosity = material.viscosity();
     s.gravity = toVec3(parent.getOrDefault<vector>("gravity", vector(0, 0, -9.81)));
 }
 
@@ -108,8 +92,8 @@ void readField(const dictionary& parent, magDEM::SceneSettings& s)
     const dictionary dict(optionalDict(parent, "magneticField"));
     s.field.fluxDensity = checkedScalar(dict, "B", 0.0, 10.0, 0.0);
     warnImplausible(dict, "B", s.field.fluxDensity, 0, 2, "T");
-    // the apparatus of the source: grad B = 38.2 1/m * B
-    s.field.gradient = checkedScalar(dict, "gradB", -1e4, 1e4, 38.2*s.field.fluxDensity);
+    s.field.gradient =
+        checkedScalar(dict, "gradB", -1e4, 1e4, referenceGradientPerTesla*s.field.fluxDensity);
     const vector direction = dict.getOrDefault<vector>("direction", vector(0, 0, 1));
     if (mag(direction) < SMALL)
     {
@@ -251,9 +235,10 @@ void checkEntries(const dictionary& dict)
         {
             "cfd3DProps",
             {
-                "pressureDifference", "mediumResistance", "nCorrectors", "smoothing",
+                "pressureDifference", "mediumResistance", "smoothing",
                 "smoothingLength", "tortuosity", "liquidSurface", "minFluidFraction",
-                "analysisInterval", "mediumPatch", "topPatch"
+                "analysisInterval", "mediumPatch", "topPatch",
+                "nCorrectors" // refused with its new place (fvSolution PISO) by cfd3D
             }
         },
         {
@@ -327,7 +312,7 @@ magDEM::SceneSettings Foam::magDEMInput::readSceneSettings
     magDEM::SceneSettings s;
     readDomain(mesh, s.domain);
     readForceModels(dict, s.models);
-    readMaterial(dict, s);
+    readMaterial(mesh, dict, s);
     readField(dict, s);
     readPairLaws(dict, s);
     readNumerics(dict, s);
@@ -371,7 +356,7 @@ magDEM::Particles createParticles
 )
 {
     const word insertion = checkedWord(dict, "insertion", {"random", "file"}, "random");
-    try
+    return magDEMAdapter::guarded(dict, "create the particles", [&]
     {
         if (insertion == "file")
         {
@@ -395,14 +380,7 @@ magDEM::Particles createParticles
             [](magDEM::Index i) { return "inserted particle " + std::to_string(i); }
         );
         return p;
-    }
-    catch (const std::exception& e)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Cannot create the particles of dictionary " << dict.name()
-            << ": " << e.what() << exit(FatalIOError);
-    }
-    return magDEM::Particles();
+    });
 }
 
 } // End anonymous namespace

@@ -43,6 +43,10 @@ namespace Foam
 namespace magDEMInput
 {
 
+//- grad B / B of the source's apparatus [1/m]: magneticField/gradB when
+//  only B is given
+constexpr scalar referenceGradientPerTesla = 38.2;
+
 //- Scene settings from the dictionary and the mesh bounds
 magDEM::SceneSettings readSceneSettings(const dictionary& dict, const fvMesh& mesh);
 

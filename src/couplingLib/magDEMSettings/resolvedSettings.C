@@ -6,6 +6,7 @@
 #include "primitiveEntry.H"
 #include "Switch.H"
 #include "Tuple2.H"
+#include "magDEMAdapter.H"
 
 #include <charconv>
 
@@ -14,7 +15,7 @@ namespace
 
 using namespace Foam;
 
-vector toVector(const magDEM::Vec3& v) { return vector(v.x(), v.y(), v.z()); }
+using magDEMAdapter::toVector;
 
 // forceModels (gravity drag ...); as written in magDEMProperties
 void addForceModels(dictionary& d, const magDEM::ModelSelection& m)

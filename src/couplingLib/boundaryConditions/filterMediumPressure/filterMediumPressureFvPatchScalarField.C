@@ -3,6 +3,7 @@
 #include "fvPatchFieldMapper.H"
 #include "volFields.H"
 #include "surfaceFields.H"
+#include "dictionaryChecks.H"
 
 Foam::filterMediumPressureFvPatchScalarField::filterMediumPressureFvPatchScalarField
 (
@@ -33,8 +34,8 @@ Foam::filterMediumPressureFvPatchScalarField::filterMediumPressureFvPatchScalarF
 :
     mixedFvPatchScalarField(p, iF),
     p0_(p.size(), Zero),
-    mediumResistance_(dict.get<scalar>("mediumResistance")),
-    nu_(dict.get<scalar>("nu")),
+    mediumResistance_(0),
+    nu_(0),
     phiName_(dict.getOrDefault<word>("phi", "phi")),
     DpName_(dict.getOrDefault<word>("Dp", "Dp")),
     phiHbyAName_(dict.getOrDefault<word>("phiHbyA", "phiHbyA"))
@@ -43,14 +44,18 @@ Foam::filterMediumPressureFvPatchScalarField::filterMediumPressureFvPatchScalarF
     {
         p0_ = scalarField("p0", dict, p.size());
     }
-    if (mediumResistance_ < 0 || nu_ <= 0)
-    {
-        FatalIOErrorInFunction(dict)
-            << "Patch " << p.name() << " of field " << iF.name()
-            << ": filterMediumPressure needs mediumResistance >= 0 [1/m] and nu > 0"
-            << " [m^2/s], got " << mediumResistance_ << " and " << nu_
-            << exit(FatalIOError);
-    }
+    // one place for each: the flow model's props and the material
+    magDEMInput::refuseMovedEntry
+    (
+        dict, "mediumResistance",
+        "constant/magDEMProperties cfd3DProps/mediumResistance (R_m, 1/m)"
+    );
+    magDEMInput::refuseMovedEntry
+    (
+        dict, "nu",
+        "constant/magDEMProperties material/viscosity and material/liquidDensity"
+        " (nu = viscosity/liquidDensity)"
+    );
     refValue() = p0_;
     refGrad() = Zero;
     valueFraction() = 1;
@@ -154,6 +159,14 @@ void Foam::filterMediumPressureFvPatchScalarField::updateCoeffs()
         return;
     }
 
+    if (nu_ <= 0)
+    {
+        FatalErrorInFunction
+            << "Patch " << patch().name() << " of field " << internalField().name()
+            << ": filterMediumPressure has no medium: its resistance and the liquid's"
+            << " viscosity are set by flowModel cfd3D (cfd3DProps/mediumResistance,"
+            << " material in constant/magDEMProperties)" << exit(FatalError);
+    }
     const scalar c = nu_*mediumResistance_;
     const scalarField& magSf = patch().magSf();
     const objectRegistry& db = this->db();
@@ -189,8 +202,6 @@ void Foam::filterMediumPressureFvPatchScalarField::write(Ostream& os) const
 {
     fvPatchScalarField::write(os);
     p0_.writeEntry("p0", os);
-    os.writeEntry("mediumResistance", mediumResistance_);
-    os.writeEntry("nu", nu_);
     os.writeEntryIfDifferent<word>("phi", "phi", phiName_);
     os.writeEntryIfDifferent<word>("Dp", "Dp", DpName_);
     os.writeEntryIfDifferent<word>("phiHbyA", "phiHbyA", phiHbyAName_);

@@ -31,15 +31,16 @@ Description
     with the flux of the previous solve (explicit; converges only where the
     medium resistance is small against the rest of the flow path).
 
-    flowModel cfd3D sets mediumResistance and nu from
-    constant/magDEMProperties (cfd3DProps/mediumResistance, material).
+    R_m and nu have one place, constant/magDEMProperties: flowModel cfd3D
+    sets them from cfd3DProps/mediumResistance and material (viscosity /
+    liquidDensity) before the first solve; the condition neither reads nor
+    writes them, and an entry mediumResistance or nu in the field's
+    dictionary (an old case) is a fatal error naming the new place.
 
 Usage
     \table
         Property         | Description                        | Required | Default
         p0               | outlet (filtrate) pressure [m2/s2] | no       | 0
-        mediumResistance | R_m [1/m]                          | yes      |
-        nu               | kinematic viscosity [m2/s]         | yes      |
         phi              | superficial flux field             | no       | phi
         Dp               | face conductance of the p equation | no       | Dp
         phiHbyA          | predicted flux of the p equation   | no       | phiHbyA
@@ -50,8 +51,6 @@ Usage
     {
         type                filterMediumPressure;
         p0                  uniform 0;
-        mediumResistance    1e9;    // 1/m
-        nu                  1e-6;   // m^2/s
         value               uniform 0;
     }
     \endverbatim
@@ -144,8 +143,6 @@ public:
     // Access
 
         const scalarField& p0() const { return p0_; }
-        scalar mediumResistance() const { return mediumResistance_; }
-        scalar nu() const { return nu_; }
 
         //- Set the medium resistance [1/m] and kinematic viscosity [m^2/s]
         void setMedium(scalar mediumResistance, scalar nu);

@@ -1,5 +1,6 @@
 #include "cfd3D.H"
 #include "magDEMCloud.H"
+#include "magDEMAdapter.H"
 #include "dictionaryChecks.H"
 #include "filterMediumPressureFvPatchScalarField.H"
 #include "addToRunTimeSelectionTable.H"
@@ -82,20 +83,18 @@ bool differs(Foam::scalar a, Foam::scalar b)
 
 Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
 :
-    flowModel(mesh, dict),
-    pressureDifference_(0),
-    mediumResistance_(0),
-    viscosity_(0),
-    density_(0),
-    nCorrectors_(3),
+    filtrationModel
+    (
+        mesh, dict, typeName, surfaceDescends(dict.subOrEmptyDict("cfd3DProps"))
+    ),
+    piso_(const_cast<fvMesh&>(mesh)),
+    nu_(material_.kinematicViscosity()),
     smoothing_(false),
     smoothingLength_(1),
     tortuosityFromCake_(true),
     tortuositySetting_(1),
     kozenyConstant_(2.5),
     minFluidFraction_(0.1),
-    analysisInterval_(1e-4),
-    cakeSettings_(readCakeSettings(dict.subOrEmptyDict("cakeAnalysisProps"))),
     topPatch_(-1),
     mediumPatch_(-1),
     U_
@@ -161,11 +160,6 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     dragToParticles_(true),
     firstStep_(true),
     epsOfStartTime_(false),
-    column_(mesh, typeName, surfaceDescends(dict.subOrEmptyDict("cfd3DProps"))),
-    velocity_(0),
-    lastAnalysisTime_(-GREAT),
-    finished_(false),
-    cake_(),
     dragOnParticles_(Zero),
     sourceOnLiquid_(Zero),
     continuityError_(0),
@@ -176,39 +170,23 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     analysisStage_(cost_.add("analysis"))
 {
     using namespace magDEMInput;
-    if (!dict.isDict("cfd3DProps"))
-    {
-        FatalIOErrorInFunction(dict)
-            << "Missing sub-dictionary 'cfd3DProps' in dictionary " << dict.name()
-            << " (flowModel cfd3D)" << nl << exit(FatalIOError);
-    }
-    const dictionary& props = dict.subDict("cfd3DProps");
-    pressureDifference_ = checkedScalar(props, "pressureDifference", 0, 1e9);
-    mediumResistance_ = checkedScalar(props, "mediumResistance", 1, 1e16);
-    nCorrectors_ = checkedLabel(props, "nCorrectors", 1, 100, nCorrectors_);
+    const dictionary& props = props_;
+    refuseMovedEntry(props, "nCorrectors", "system/fvSolution PISO/nCorrectors");
+    checkPisoControls();
     smoothing_ = checkedWord(props, "smoothing", {"none", "diffusion"}, "none") == "diffusion";
     smoothingLength_ = checkedScalar(props, "smoothingLength", 0, 100, smoothingLength_);
     tortuosityFromCake_ = readTortuosity(props, tortuositySetting_);
     tortuosity_ = tortuositySetting_;
     minFluidFraction_ = checkedScalar(props, "minFluidFraction", 1e-3, 0.9, minFluidFraction_);
-    analysisInterval_ = checkedScalar(props, "analysisInterval", 0, 1e3, analysisInterval_);
     topPatch_ = patchOf(mesh, props, "topPatch", "top");
     mediumPatch_ = patchOf(mesh, props, "mediumPatch", "filterMedium");
 
-    const dictionary material(dict.subOrEmptyDict("material"));
-    viscosity_ = checkedScalar(material, "viscosity", 1e-7, 1e3, 1e-3);
-    density_ = checkedScalar(material, "liquidDensity", 0, 1e5, 1000);
-    if (density_ <= 0)
+    if (smoothing_)
     {
-        FatalIOErrorInFunction(material)
-            << "Entry 'liquidDensity' of dictionary " << material.name()
-            << " is " << density_ << "; flowModel cfd3D needs a liquid: expected a value in"
-            << " (0, 1e5]" << nl << exit(FatalIOError);
+        checkSmoothingSolver();
     }
     kozenyConstant_ = cakeSettings_.kozenyConstant;
 
-    velocity_ = characteristicSpeed();
-    column_.continueFiltration(velocity_, lastAnalysisTime_, cake_);
     tortuosity_ = tortuosityFromCake_ ? cake_.tortuosity : tortuositySetting_;
     warnIfFieldsRounded();
 
@@ -235,7 +213,7 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
         << " geometricTortuosity" << nl;
 
     Info<< "cfd3D: dp = " << pressureDifference_ << " Pa, R_m = " << mediumResistance_
-        << " 1/m, " << nCorrectors_ << " PISO correctors, smoothing "
+        << " 1/m, " << piso_.nCorrPISO() << " PISO correctors (system/fvSolution), smoothing "
         << (smoothing_ ? "diffusion" : "none");
     if (smoothing_) Info<< " (" << smoothingLength_ << " diameters)";
     Info<< ", tortuosity ";
@@ -246,27 +224,17 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
 }
 
 
-Foam::scalar Foam::flowModels::cfd3D::characteristicSpeed() const
-{
-    // (S16) with no cake
-    return pressureDifference_/(viscosity_*mediumResistance_);
-}
-
-
 void Foam::flowModels::cfd3D::writeSettings(dictionary& dict) const
 {
     flowModel::writeSettings(dict);
     dictionary props;
-    props.add("pressureDifference", pressureDifference_);
-    props.add("mediumResistance", mediumResistance_);
-    props.add("nCorrectors", nCorrectors_);
+    writeFilterSettings(props);
     props.add("smoothing", word(smoothing_ ? "diffusion" : "none"));
     props.add("smoothingLength", smoothingLength_);
     if (tortuosityFromCake_) props.add("tortuosity", word("cakeAnalysis"));
     else props.add("tortuosity", tortuositySetting_);
     props.add("liquidSurface", word(column_.descending() ? "descending" : "fixed"));
     props.add("minFluidFraction", minFluidFraction_);
-    props.add("analysisInterval", analysisInterval_);
     props.add("mediumPatch", mesh_.boundaryMesh()[mediumPatch_].name());
     props.add("topPatch", mesh_.boundaryMesh()[topPatch_].name());
     dict.add("cfd3DProps", props);
@@ -277,7 +245,6 @@ void Foam::flowModels::cfd3D::writeSettings(dictionary& dict) const
 void Foam::flowModels::cfd3D::setPressureBoundaries()
 {
     auto& pb = p_.boundaryFieldRef();
-    const scalar nu = viscosity_/density_;
 
     if (!isA<filterMediumPressureFvPatchScalarField>(pb[mediumPatch_]))
     {
@@ -287,15 +254,7 @@ void Foam::flowModels::cfd3D::setPressureBoundaries()
             << " not " << pb[mediumPatch_].type() << exit(FatalError);
     }
     auto& medium = refCast<filterMediumPressureFvPatchScalarField>(pb[mediumPatch_]);
-    if (differs(medium.mediumResistance(), mediumResistance_) || differs(medium.nu(), nu))
-    {
-        WarningInFunction
-            << "Field p, patch " << mesh_.boundary()[mediumPatch_].name()
-            << ": mediumResistance " << medium.mediumResistance() << " and nu " << medium.nu()
-            << " replaced by cfd3DProps/mediumResistance " << mediumResistance_
-            << " and material viscosity/liquidDensity " << nu << endl;
-    }
-    medium.setMedium(mediumResistance_, nu);
+    medium.setMedium(mediumResistance_, nu_);
 
     if (!isA<fixedValueFvPatchScalarField>(pb[topPatch_]))
     {
@@ -305,7 +264,7 @@ void Foam::flowModels::cfd3D::setPressureBoundaries()
             << " not " << pb[topPatch_].type() << exit(FatalError);
     }
     const scalar pOut = gAverage(medium.p0());
-    const scalar pTop = pOut + pressureDifference_/density_;
+    const scalar pTop = pOut + pressureDifference_/material_.liquidDensity();
     const scalar pTopGiven = gAverage(pb[topPatch_]);  // collective: on every processor
     if (differs(pTopGiven, pTop))
     {
@@ -317,21 +276,20 @@ void Foam::flowModels::cfd3D::setPressureBoundaries()
     pb[topPatch_] == pTop;
     Info<< "cfd3D: p = " << pTop << " m^2/s^2 at patch " << mesh_.boundary()[topPatch_].name()
         << ", filter medium at patch " << mesh_.boundary()[mediumPatch_].name()
-        << " (p0 = " << pOut << " m^2/s^2, nu = " << nu << " m^2/s)" << endl;
+        << " (p0 = " << pOut << " m^2/s^2, nu = " << nu_ << " m^2/s)" << endl;
 }
 
 
 void Foam::flowModels::cfd3D::analyse(const magDEMCloud& cloud)
 {
-    cake_ = analyseCake(cloud, cakeSettings_);
+    analyseCake(cloud);
     tortuosity_ = tortuosityFromCake_ ? cake_.tortuosity : tortuositySetting_;
-    lastAnalysisTime_ = mesh_.time().value();
 }
 
 
 void Foam::flowModels::cfd3D::solveFlow()
 {
-    const scalar nu = viscosity_/density_;
+    const scalar nu = nu_;
     #include "UEqn.H"
     #include "pEqn.H"
 }
@@ -339,11 +297,7 @@ void Foam::flowModels::cfd3D::solveFlow()
 
 void Foam::flowModels::cfd3D::evolve(magDEMCloud& cloud, scalar deltaT)
 {
-    if
-    (
-        mesh_.time().value() - lastAnalysisTime_ >= analysisInterval_ - SMALL*deltaT
-     || column_.reachesWithin(cake_, velocity_, 2*deltaT)
-    )
+    if (analysisDue(deltaT))
     {
         cost_.time(analysisStage_, [&] { analyse(cloud); });
     }
@@ -373,11 +327,7 @@ void Foam::flowModels::cfd3D::evolve(magDEMCloud& cloud, scalar deltaT)
     cost_.time(analysisStage_, [&] { diagnose(cloud); });
 
     cloud.setFiltrateVelocity(velocity_);
-    column_.drain(cloud, velocity_, deltaT);
-    writeRow();
-
-    // batch filter: the liquid is gone when the surface reaches the deposit
-    finished_ = column_.drainedTo(cake_, velocity_, deltaT);
+    endStep(cloud, deltaT);
 }
 
 
@@ -394,7 +344,7 @@ void Foam::flowModels::cfd3D::diagnose(const magDEMCloud& cloud)
     sourceOnLiquid_ = Zero;
     forAll(V, c)
     {
-        sourceOnLiquid_ -= density_*V[c]*(Kd_[c]*U_[c] - KdUp_[c]);
+        sourceOnLiquid_ -= material_.liquidDensity()*V[c]*(Kd_[c]*U_[c] - KdUp_[c]);
     }
     reduce(sourceOnLiquid_, sumOp<vector>());
 
@@ -412,8 +362,7 @@ void Foam::flowModels::cfd3D::diagnose(const magDEMCloud& cloud)
         }
         else
         {
-            const magDEM::Vec3& v = P.velocity[i];
-            fi = beta_[i]*(liquidAtParticle_[i] - vector(v.x(), v.y(), v.z()));
+            fi = beta_[i]*(liquidAtParticle_[i] - magDEMAdapter::toVector(P.velocity[i]));
         }
         dragOnParticles_ += fi;
         if (mag(fi) > largestForce)
@@ -458,7 +407,7 @@ void Foam::flowModels::cfd3D::diagnose(const magDEMCloud& cloud)
 }
 
 
-void Foam::flowModels::cfd3D::writeRow()
+void Foam::flowModels::cfd3D::writeRow(const magDEMCloud&)
 {
     const fvPatch& medium = mesh_.boundary()[mediumPatch_];
     const fvPatch& top = mesh_.boundary()[topPatch_];
@@ -468,15 +417,15 @@ void Foam::flowModels::cfd3D::writeRow()
     const scalar pMedium = gSum(mediumBC*medium.magSf())/gSum(medium.magSf());
     const scalar pTop =
         gSum(p_.boundaryField()[topPatch_]*top.magSf())/gSum(top.magSf());
-    const scalar ruth =
-        pressureDifference_/(viscosity_*(mediumResistance_ + cake_.resistance));
+    const scalar ruth = ruthVelocity();
+    const scalar density = material_.liquidDensity();
     const scalar imbalance =
         mag(dragOnParticles_ + sourceOnLiquid_)/max(mag(dragOnParticles_), VSMALL);
 
     table_
         << mesh_.time().value() << ' ' << velocity_ << ' ' << column_.filtrateVolume() << ' '
-        << column_.surfaceHeight() << ' ' << density_*(pTop - pOut) << ' '
-        << density_*(pTop - pMedium) << ' ' << density_*(pMedium - pOut) << ' '
+        << column_.surfaceHeight() << ' ' << density*(pTop - pOut) << ' '
+        << density*(pTop - pMedium) << ' ' << density*(pMedium - pOut) << ' '
         << cake_.height << ' ' << cake_.porosity << ' ' << cake_.pathTortuosity << ' '
         << hydraulicTortuosity_ << ' ' << ruth << ' ' << dragOnParticles_.z() << ' '
         << sourceOnLiquid_.z() << ' ' << imbalance << ' ' << continuityError_ << ' '
@@ -484,7 +433,7 @@ void Foam::flowModels::cfd3D::writeRow()
         << cake_.geometricTortuosity << nl;
 
     Info<< "cfd3D: superficial velocity " << velocity_ << " m/s (Ruth law of the cake "
-        << ruth << "), column pressure drop " << density_*(pTop - pMedium)
+        << ruth << "), column pressure drop " << density*(pTop - pMedium)
         << " Pa, continuity error " << continuityError_ << ", exchange imbalance "
         << imbalance << endl;
 }
@@ -508,5 +457,36 @@ void Foam::flowModels::cfd3D::warnIfFieldsRounded() const
             << ": a run continued from a written time starts from fields rounded to"
             << " that many digits and is not the uninterrupted run to the last bit;"
             << " writePrecision 17 (or writeFormat binary) makes it exact" << endl;
+    }
+}
+
+
+void Foam::flowModels::cfd3D::checkPisoControls() const
+{
+    const dictionary& solution = mesh_.solutionDict();
+    const dictionary* piso = solution.findDict("PISO");
+    if (!piso || !piso->found("nCorrectors"))
+    {
+        FatalIOErrorInFunction(solution)
+            << "Missing entry 'nCorrectors' in dictionary " << solution.name()
+            << "/PISO: flowModel cfd3D needs the number of PISO pressure corrections"
+            << " per coupling step, e.g. PISO { nCorrectors 3; }" << nl << exit(FatalIOError);
+    }
+    magDEMInput::checkedLabel(*piso, "nCorrectors", 1, 100, 1);
+}
+
+
+void Foam::flowModels::cfd3D::checkSmoothingSolver() const
+{
+    const dictionary& solution = mesh_.solutionDict();
+    const dictionary* solvers = solution.findDict("solvers");
+    if (!solvers || !solvers->isDict(smoothingSolverName))
+    {
+        FatalIOErrorInFunction(solution)
+            << "Missing sub-dictionary '" << smoothingSolverName << "' in dictionary "
+            << solution.name() << "/solvers: cfd3DProps/smoothing diffusion solves (D4)"
+            << " with it; a symmetric solver to round-off, e.g. " << smoothingSolverName
+            << " { solver PCG; preconditioner DIC; tolerance 1e-15; relTol 0; maxIter 1000; }"
+            << nl << exit(FatalIOError);
     }
 }

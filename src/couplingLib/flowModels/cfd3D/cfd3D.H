@@ -44,7 +44,6 @@ Usage
     {
         pressureDifference  60000;      // Pa, top minus filtrate side
         mediumResistance    1e9;        // R_m, 1/m
-        nCorrectors         3;          // PISO pressure corrections per step
         smoothing           none;       // none | diffusion
         smoothingLength     1;          // diameters (smoothing diffusion)
         tortuosity          cakeAnalysis;  // cakeAnalysis | a number >= 1
@@ -55,6 +54,20 @@ Usage
         mediumPatch         filterMedium;
     }
     cakeAnalysisProps { kozenyConstant 2.5; }   // cakeState.H
+    material { viscosity 1e-3; liquidDensity 1000; } // materialProperties.H
+    \endverbatim
+
+    system/fvSolution holds the numerics of the liquid solve, read through
+    OpenFOAM's pisoControl and solver dictionaries:
+    \verbatim
+    solvers
+    {
+        p { solver PCG; preconditioner DIC; tolerance 1e-12; relTol 0.01; }
+        pFinal { $p; relTol 0; }
+        smoothing       // (D4), with smoothing diffusion: symmetric, to round-off
+        { solver PCG; preconditioner DIC; tolerance 1e-15; relTol 0; maxIter 1000; }
+    }
+    PISO { nCorrectors 3; }     // pressure corrections per coupling step
     \endverbatim
 
     Fields: 0/U (interstitial velocity) and 0/p (kinematic pressure, with
@@ -80,13 +93,12 @@ SourceFiles
 #ifndef flowModels_cfd3D_H
 #define flowModels_cfd3D_H
 
-#include "flowModel.H"
+#include "filtrationModel.H"
+#include "pisoControl.H"
 #include "volFields.H"
 #include "surfaceFields.H"
 #include "caseTable.H"
-#include "cakeState.H"
 #include "particleCellWeights.H"
-#include "liquidColumn.H"
 
 #include <vector>
 
@@ -97,23 +109,21 @@ namespace flowModels
 
 class cfd3D
 :
-    public flowModel
+    public filtrationModel
 {
     // Settings
 
-        scalar pressureDifference_;   // Pa
-        scalar mediumResistance_;     // 1/m
-        scalar viscosity_;            // eta, Pa s
-        scalar density_;              // rho_l, kg/m^3
-        label nCorrectors_;
+        //- The solver of the smoothing equation (D4) in fvSolution's solvers
+        static constexpr const char* smoothingSolverName = "smoothing";
+
+        pisoControl piso_;            // system/fvSolution PISO
+        scalar nu_;                   // kinematic viscosity, m^2/s
         bool smoothing_;
         scalar smoothingLength_;      // diameters
         bool tortuosityFromCake_;
         scalar tortuositySetting_;
         scalar kozenyConstant_;
         scalar minFluidFraction_;
-        scalar analysisInterval_;
-        magDEM::DepositCakeSettings cakeSettings_;
         label topPatch_;
         label mediumPatch_;
 
@@ -137,14 +147,6 @@ class cfd3D
         bool dragToParticles_;
         bool firstStep_;
         bool epsOfStartTime_;         // fluidFraction read (restart)
-
-    // Filtration state
-
-        liquidColumn column_;
-        scalar velocity_;             // superficial velocity at the medium
-        scalar lastAnalysisTime_;
-        bool finished_;
-        cakeState cake_;
 
     // Diagnostics of the step
 
@@ -187,10 +189,16 @@ class cfd3D
         //- Superficial velocity, pressure drops, balances, tortuosity
         void diagnose(const magDEMCloud& cloud);
 
-        void writeRow();
+        void writeRow(const magDEMCloud&) override;
 
         //- A note in the log when the written fields are rounded
         void warnIfFieldsRounded() const;
+
+        //- system/fvSolution gives PISO/nCorrectors
+        void checkPisoControls() const;
+
+        //- system/fvSolution gives the solver of the smoothing (D4)
+        void checkSmoothingSolver() const;
 
 public:
 
@@ -200,18 +208,11 @@ public:
 
     void writeSettings(dictionary& dict) const override;
 
-    //- dp/(eta R_m): the clean-medium filtrate velocity
-    scalar characteristicSpeed() const override;
-
     //- dp: the momentum balance puts the pressure drop on the cake, at
     //  most all of it
     scalar cakePressure(label, scalar) const override { return pressureDifference_; }
 
     void evolve(magDEMCloud& cloud, scalar deltaT) override;
-
-    bool finished() const override { return finished_; }
-
-    scalar filtrateVelocity() const override { return velocity_; }
 
 protected:
 

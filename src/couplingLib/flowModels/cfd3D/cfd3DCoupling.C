@@ -4,30 +4,13 @@
 #include "cfd3D.H"
 #include "bedDragLaw.H"
 #include "magDEMCloud.H"
+#include "magDEMAdapter.H"
 #include "fvm.H"
 #include "fvMatrices.H"
 #include "zeroGradientFvPatchFields.H"
 
 #include "magDEM/analysis/SphereBoxOverlap.hpp"
 #include "magDEM/core/Types.hpp"
-
-namespace
-{
-
-// The solver of the smoothing equation (D4): symmetric, to round-off
-Foam::dictionary smoothingSolver()
-{
-    Foam::dictionary d;
-    d.add("solver", "PCG");
-    d.add("preconditioner", "DIC");
-    d.add("tolerance", 1e-15);
-    d.add("relTol", 0.0);
-    d.add("maxIter", 1000);
-    return d;
-}
-
-} // End anonymous namespace
-
 
 void Foam::flowModels::cfd3D::particlesToCells(const magDEMCloud& cloud)
 {
@@ -69,10 +52,10 @@ void Foam::flowModels::cfd3D::particlesToCells(const magDEMCloud& cloud)
     {
         beta_[i] = bedDragLaw::dragCoefficient
         (
-            viscosity_, P.diameter[i], epsAtParticle[i], tortuosity_, kozenyConstant_
+            material_.viscosity(), P.diameter[i], epsAtParticle[i], tortuosity_,
+            kozenyConstant_
         );
-        const magDEM::Vec3& v = P.velocity[i];
-        betaV[i] = beta_[i]*vector(v.x(), v.y(), v.z());
+        betaV[i] = beta_[i]*magDEMAdapter::toVector(P.velocity[i]);
     }
 
     // (D7), (D8): prorated to the cells, per unit liquid mass
@@ -83,8 +66,8 @@ void Foam::flowModels::cfd3D::particlesToCells(const magDEMCloud& cloud)
     weights_.scatter(beta_, Kd);
     weights_.scatter(betaV, KdUp);
     const scalarField& V = mesh_.V();
-    Kd /= density_*V;
-    KdUp /= density_*V;
+    Kd /= material_.liquidDensity()*V;
+    KdUp /= material_.liquidDensity()*V;
     Kd_.correctBoundaryConditions();
     KdUp_.correctBoundaryConditions();
     if (smoothing_)
@@ -134,8 +117,7 @@ void Foam::flowModels::cfd3D::cellsToParticles(magDEMCloud& cloud)
     std::vector<double> beta(n);
     for (label i = 0; i < n; ++i)
     {
-        const vector& ui = liquidAtParticle_[i];
-        u[i] = magDEM::Vec3(ui.x(), ui.y(), ui.z());
+        u[i] = magDEMAdapter::toVec3(liquidAtParticle_[i]);
         beta[i] = beta_[i];
     }
     cloud.simulation().setLiquidVelocity(u);
@@ -162,7 +144,7 @@ void Foam::flowModels::cfd3D::smooth(volScalarField& field) const
     (
         fvm::Sp(dimensionedScalar("one", dimless, 1), f) - fvm::laplacian(L2, f) == source
     );
-    eqn.solve(smoothingSolver());
+    eqn.solve(mesh_.solverDict(smoothingSolverName));
     field.primitiveFieldRef() = f.primitiveField();
     field.correctBoundaryConditions();
 }

@@ -17,7 +17,9 @@
 
 const dimensionedScalar rDeltaT(1.0/mesh_.time().deltaT());
 
-for (label corr = 0; corr < nCorrectors_; ++corr)
+// nCorrectors of system/fvSolution PISO (pisoControl); the last one
+// solves with pFinal
+while (piso_.correct())
 {
     const volScalarField rAU(1.0/UEqn.A());
 
@@ -41,7 +43,7 @@ for (label corr = 0; corr < nCorrectors_; ++corr)
     (
         fvm::laplacian(Dp, p_) == fvc::div(phiHbyA) + fvc::ddt(eps_)
     );
-    pEqn.solve(mesh_.solverDict(corr == nCorrectors_ - 1 ? "pFinal" : "p"));
+    pEqn.solve(mesh_.solverDict(piso_.corrPISO() == piso_.nCorrPISO() ? "pFinal" : "p"));
 
     phi_ = phiHbyA - pEqn.flux();
 

@@ -51,31 +51,10 @@ Foam::label layerOf(Foam::scalar z, const magDEM::VoxelGrid& grid)
 
 Foam::flowModels::ruth1D::ruth1D(const fvMesh& mesh, const dictionary& dict)
 :
-    flowModel(mesh, dict),
-    pressureDifference_(0),
-    mediumResistance_(0),
-    viscosity_(0),
-    analysisInterval_(0),
-    cakeSettings_(readCakeSettings(dict.subOrEmptyDict("cakeAnalysisProps"))),
-    consistentLoading_(false),
-    column_(mesh, typeName, true),
-    velocity_(0),
-    lastAnalysisTime_(-GREAT),
-    finished_(false),
-    cake_(),
+    filtrationModel(mesh, dict, typeName, true),
+    consistentLoading_(readConsistentLoading(props_)),
     flowStage_(cost_.add("flowModel"))
 {
-    const dictionary props(dict.subDict("ruth1DProps"));
-    pressureDifference_ = magDEMInput::checkedScalar(props, "pressureDifference", 0, 1e9);
-    mediumResistance_ = magDEMInput::checkedScalar(props, "mediumResistance", 1, 1e16);
-    analysisInterval_ = magDEMInput::checkedScalar(props, "analysisInterval", 0, 1e3, 1e-4);
-    consistentLoading_ = readConsistentLoading(props);
-    viscosity_ = magDEMInput::checkedScalar
-    (
-        dict.subOrEmptyDict("material"), "viscosity", 1e-7, 1e3, 1e-3
-    );
-    velocity_ = characteristicSpeed();
-    column_.continueFiltration(velocity_, lastAnalysisTime_, cake_);
     if (column_.startState().found("layerPorosity"))
     {
         const scalarList eps(column_.startState().get<scalarList>("layerPorosity"));
@@ -101,7 +80,7 @@ Foam::flowModels::ruth1D::ruth1D(const fvMesh& mesh, const dictionary& dict)
         << " 1/m, filter area " << column_.filterArea() << " m^2, clean-medium velocity "
         << characteristicSpeed() << " m/s" << nl
         << "ruth1D: loading " << loadingName()
-        << (props.found("loading") ? "" : " (the default; ruth1DProps/loading not given)")
+        << (props_.found("loading") ? "" : " (the default; ruth1DProps/loading not given)")
         << ": "
         << (
                consistentLoading_
@@ -118,9 +97,7 @@ void Foam::flowModels::ruth1D::writeSettings(dictionary& dict) const
 {
     flowModel::writeSettings(dict);
     dictionary props;
-    props.add("pressureDifference", pressureDifference_);
-    props.add("mediumResistance", mediumResistance_);
-    props.add("analysisInterval", analysisInterval_);
+    writeFilterSettings(props);
     props.add("loading", loadingName());
     dict.add("ruth1DProps", props);
     dict.add("cakeAnalysisProps", cakeSettingsDict(cakeSettings_));
@@ -133,13 +110,6 @@ Foam::word Foam::flowModels::ruth1D::loadingName() const
 }
 
 
-Foam::scalar Foam::flowModels::ruth1D::characteristicSpeed() const
-{
-    // (S16) with no cake
-    return pressureDifference_/(viscosity_*mediumResistance_);
-}
-
-
 Foam::scalar Foam::flowModels::ruth1D::cakePressure
 (
     label nParticles,
@@ -149,21 +119,20 @@ Foam::scalar Foam::flowModels::ruth1D::cakePressure
     // (F3c): the drag of a layer is the pressure drop across it, so the
     // cake carries at most dp; (F3s): Stokes drag at the clean-medium speed
     if (consistentLoading_) return pressureDifference_;
-    const scalar stokes = 3*constant::mathematical::pi*viscosity_*diameter;
+    const scalar stokes = 3*constant::mathematical::pi*material_.viscosity()*diameter;
     return nParticles*stokes*characteristicSpeed()/column_.filterArea();
 }
 
 
 void Foam::flowModels::ruth1D::analyse(const magDEMCloud& cloud)
 {
-    cake_ = analyseCake(cloud, cakeSettings_);
+    analyseCake(cloud);
     if (consistentLoading_)
     {
         layerPorosity_ = layerPorosityOf(cloud);
     }
     // (S16)-(S17), the deposit's layers in series (C28)
-    velocity_ = pressureDifference_/(viscosity_*(mediumResistance_ + cake_.resistance));
-    lastAnalysisTime_ = mesh_.time().value();
+    velocity_ = ruthVelocity();
 }
 
 
@@ -198,7 +167,8 @@ void Foam::flowModels::ruth1D::setConsistentDrag(magDEMCloud& cloud) const
         u[i] = magDEM::Vec3(0, 0, -velocity_/eps);
         beta[i] = bedDragLaw::dragCoefficient
         (
-            viscosity_, P.diameter[i], eps, cake_.tortuosity, cakeSettings_.kozenyConstant
+            material_.viscosity(), P.diameter[i], eps, cake_.tortuosity,
+            cakeSettings_.kozenyConstant
         );
     }
     cloud.simulation().setLiquidVelocity(u);
@@ -210,11 +180,7 @@ void Foam::flowModels::ruth1D::evolve(magDEMCloud& cloud, scalar deltaT)
 {
     cost_.time(flowStage_, [&]
     {
-        if
-        (
-            mesh_.time().value() - lastAnalysisTime_ >= analysisInterval_ - SMALL*deltaT
-         || column_.reachesWithin(cake_, velocity_, 2*deltaT)
-        )
+        if (analysisDue(deltaT))
         {
             analyse(cloud);
         }
@@ -225,11 +191,7 @@ void Foam::flowModels::ruth1D::evolve(magDEMCloud& cloud, scalar deltaT)
         {
             setConsistentDrag(cloud);
         }
-        column_.drain(cloud, velocity_, deltaT);
-        writeRow(cloud);
-
-        // the liquid is gone when the surface reaches the deposit (or the medium)
-        finished_ = column_.drainedTo(cake_, velocity_, deltaT);
+        endStep(cloud, deltaT);
     });
 }
 

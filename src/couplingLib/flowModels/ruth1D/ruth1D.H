@@ -56,10 +56,8 @@ SourceFiles
 #ifndef flowModels_ruth1D_H
 #define flowModels_ruth1D_H
 
-#include "flowModel.H"
+#include "filtrationModel.H"
 #include "caseTable.H"
-#include "cakeState.H"
-#include "liquidColumn.H"
 
 #include <vector>
 
@@ -70,20 +68,9 @@ namespace flowModels
 
 class ruth1D
 :
-    public flowModel
+    public filtrationModel
 {
-    scalar pressureDifference_;
-    scalar mediumResistance_;
-    scalar viscosity_;
-    scalar analysisInterval_;
-    magDEM::DepositCakeSettings cakeSettings_;
     bool consistentLoading_;       // loading consistent (F3c), else source (F3s)
-
-    liquidColumn column_;
-    scalar velocity_;
-    scalar lastAnalysisTime_;
-    bool finished_;
-    cakeState cake_;
     std::vector<double> layerPorosity_;  // eps_k of the last analysis
 
     mutable caseTable table_;
@@ -94,6 +81,7 @@ class ruth1D
     //- The name of the loading that runs
     word loadingName() const;
 
+    //- The cake analysis and the Ruth velocity of the analysed cake
     void analyse(const magDEMCloud& cloud);
 
     //- eps_k of (F3c) at height z: the deposit's slab of R_c (C28) in the
@@ -104,7 +92,7 @@ class ruth1D
     //  against the interstitial velocity -v/eps_k
     void setConsistentDrag(magDEMCloud& cloud) const;
 
-    void writeRow(const magDEMCloud& cloud);
+    void writeRow(const magDEMCloud& cloud) override;
 
 public:
 
@@ -112,18 +100,12 @@ public:
 
     ruth1D(const fvMesh& mesh, const dictionary& dict);
 
-    scalar characteristicSpeed() const override;
-
     //- loading consistent: dp; loading source: the drag the beads feel,
     //  carried down to the medium over the filter area, N 3 pi eta d
     //  v_clean / A (every bead at Stokes drag at the clean-medium velocity)
     scalar cakePressure(label nParticles, scalar diameter) const override;
 
     void evolve(magDEMCloud& cloud, scalar deltaT) override;
-
-    bool finished() const override { return finished_; }
-
-    scalar filtrateVelocity() const override { return velocity_; }
 
     void writeSettings(dictionary& dict) const override;
 

@@ -3,6 +3,7 @@
 #include "magDEMCloud.H"
 #include "readMagDEMSettings.H"
 #include "dictionaryChecks.H"
+#include "magDEMAdapter.H"
 #include "addToRunTimeSelectionTable.H"
 
 #include "magDEM/analysis/SphereBoxOverlap.hpp"
@@ -177,11 +178,17 @@ bool Foam::functionObjects::cakeAnalysis::execute()
                 << " (no " << state << "): skipped" << endl;
             return false;
         }
-        written = magDEM::readParticleState(state, scene_.solidDensity);
+        written = magDEMAdapter::guarded("reading the particle state", [&]
+        {
+            return magDEM::readParticleState(state, scene_.solidDensity);
+        });
         liquidSpeed = writtenFiltrateVelocity(mesh_);
         filtrateVelocity = liquidSpeed;
-        magnetisation = magDEM::makeMagnetisationLaw(scene_.magnetisationLaw, scene_.magnetisation)
-            ->massMagnetisation(scene_.field.fluxDensity);
+        magnetisation = magDEMAdapter::guarded("evaluating the magnetisation law", [&]
+        {
+            return magDEM::makeMagnetisationLaw(scene_.magnetisationLaw, scene_.magnetisation)
+                ->massMagnetisation(scene_.field.fluxDensity);
+        });
     }
     const magDEM::Particles& particles = cloud ? cloud->simulation().particles() : written;
     const magDEM::VoxelGrid& grid = voxels_->grid();
@@ -197,8 +204,10 @@ bool Foam::functionObjects::cakeAnalysis::execute()
     const magDEM::DepositCake cake =
         analyseDeposit(particles, scene_, grid, filtrateVelocity, cakeSettings_);
     const cakeState state = cakeStateOf(cake, scene_.domain);
-    const magDEM::Agglomerates groups =
-        magDEM::findAgglomerates(particles, scene_.domain, agglomerateSettings_);
+    const magDEM::Agglomerates groups = magDEMAdapter::guarded("finding the agglomerates", [&]
+    {
+        return magDEM::findAgglomerates(particles, scene_.domain, agglomerateSettings_);
+    });
     const double meanDiameter = particles.meanDiameter();
     // (S19) with the source's M, and with the M_eff of the dipole moments
     // the model uses (doc/theory/cakeAnalysis.md (C18)); without
