@@ -17,6 +17,7 @@ Description
 #include "flowModel.H"
 #include "magDEMCloud.H"
 #include "timeDirectories.H"
+#include "progressReport.H"
 
 int main(int argc, char *argv[])
 {
@@ -39,6 +40,8 @@ int main(int argc, char *argv[])
     }
 
     Info<< "\nStarting time loop\n" << endl;
+    progressReport progress(runTime);
+    progress.start(particles);
 
     while (runTime.run())
     {
@@ -48,6 +51,7 @@ int main(int argc, char *argv[])
         // the liquid first (from the current cake), then the particles
         flow->advance(particles, runTime.deltaTValue());
         particles.report();
+        progress.stepDone(particles);
 
         const bool lastStep = flow->finished();
         if (lastStep)
