@@ -216,3 +216,56 @@ magFiltFoam > log.plausibleDiameter 2>&1
 check "an implausible diameter is named with its value" logHas log.plausibleDiameter \
     "Entry 'diameter \(smallest\)' of dictionary .*particles.? is 5e-09 m, outside the plausible range"
 check "the run with it goes on" logHas log.plausibleDiameter '^End'
+
+# One place per input (doc/userGuide/magDEMProperties.md, "One place per
+# input"): a value in its old place stops the run naming the file, the
+# entry, its value and the new place; a missing numerics entry of cfd3D
+# names system/fvSolution and what is expected.
+cd ..
+mkdir places && cd places
+shortCase cfd3D/classicalFiltration 0.0002
+props=constant/magDEMProperties
+cp -r 0.orig 0
+cp $props props.orig
+cp 0/p p.orig
+cp system/fvSolution fvSolution.orig
+setEntry 0/p boundaryField/filterMedium/mediumResistance 1e9
+expectFailure log.pMedium magFiltFoam
+check "R_m in 0/p names the patch dictionary, the value and cfd3DProps/mediumResistance" logHas log.pMedium \
+    "Entry 'mediumResistance' of dictionary .*0/p.*filterMedium.? \(1e\+?0?9\) is no longer read there: it is set in constant/magDEMProperties cfd3DProps/mediumResistance"
+cp p.orig 0/p
+setEntry 0/p boundaryField/filterMedium/nu 1e-6
+expectFailure log.pNu magFiltFoam
+check "nu in 0/p names material/viscosity and material/liquidDensity" logHas log.pNu \
+    "Entry 'nu' of dictionary .*0/p.*filterMedium.? \(1e-0?6\) is no longer read there: it is set in constant/magDEMProperties material/viscosity and material/liquidDensity"
+cp p.orig 0/p
+setEntry $props cfd3DProps/nCorrectors 3
+expectFailure log.nCorrectors magFiltFoam
+check "cfd3DProps/nCorrectors names system/fvSolution PISO/nCorrectors" logHas log.nCorrectors \
+    "Entry 'nCorrectors' of dictionary .*cfd3DProps.? \(3\) is no longer read there: it is set in system/fvSolution PISO/nCorrectors"
+cp props.orig $props
+foamDictionary -entry PISO -remove system/fvSolution > /dev/null
+expectFailure log.noPiso magFiltFoam
+check "a missing PISO/nCorrectors is named with an example" logHas log.noPiso \
+    "Missing entry 'nCorrectors' in sub-dictionary PISO of .*system/fvSolution.?: flowModel cfd3D needs the number of PISO pressure corrections"
+cp fvSolution.orig system/fvSolution
+setEntry system/fvSolution PISO/nCorrectors 0
+expectFailure log.pisoRange magFiltFoam
+check "PISO/nCorrectors out of range" logHas log.pisoRange \
+    "Entry 'nCorrectors' of dictionary .*fvSolution.*PISO.? is 0; expected a value in \[1, 100\]"
+cp fvSolution.orig system/fvSolution
+foamDictionary -entry solvers/smoothing -remove system/fvSolution > /dev/null
+setEntry $props cfd3DProps/smoothing diffusion
+expectFailure log.noSmoothingSolver magFiltFoam
+check "smoothing diffusion without solvers/smoothing names it" logHas log.noSmoothingSolver \
+    "Missing sub-dictionary 'smoothing' in sub-dictionary solvers of .*system/fvSolution.?: cfd3DProps/smoothing diffusion solves \(D4\) with it"
+cp props.orig $props
+setEntry $props material/liquidDensity 0
+expectFailure log.noLiquid magFiltFoam
+check "no liquid density for cfd3D names the entry" logHas log.noLiquid \
+    "Entry 'liquidDensity' of dictionary .*material.? is 0; the liquid flow needs a liquid"
+cp props.orig $props
+cp fvSolution.orig system/fvSolution
+magFiltFoam > log.places 2>&1
+check "with every input in its place the case runs" logHas log.places '^End'
+check "the PISO correctors of fvSolution are used" logHas log.places 'cfd3D: .* 3 PISO correctors \(system/fvSolution\)'

@@ -32,6 +32,7 @@ SourceFiles
 
 #include "vector.H"
 #include "dictionary.H"
+#include "error.H"
 
 #include "magDEM/core/Types.hpp"
 
@@ -66,6 +67,10 @@ auto guarded(const char* what, Call&& call) -> decltype(call())
     {
         return call();
     }
+    catch (const Foam::error&)
+    {
+        throw;  // OpenFOAM's own (an IO error thrown to a function object)
+    }
     catch (const std::exception& error)
     {
         fail(what, error);
@@ -79,6 +84,10 @@ auto guarded(const dictionary& dict, const char* what, Call&& call) -> decltype(
     try
     {
         return call();
+    }
+    catch (const Foam::error&)
+    {
+        throw;
     }
     catch (const std::exception& error)
     {

@@ -108,7 +108,7 @@ Foam::magDEMCloud::magDEMCloud
     });
 
     if (continuing) continueFrom(engineStateFile(mesh.time(), mesh.time().timeName()));
-    recordSettings(dict, flow);
+    magDEMAdapter::guarded("resolving the settings", [&] { recordSettings(dict, flow); });
     voxels_ = std::make_unique<meshVoxels>(mesh, simulation_->domain());
 
     const auto& sim = *simulation_;

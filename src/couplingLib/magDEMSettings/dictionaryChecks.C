@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 #include "FlatOutput.H"
+#include "OStringStream.H"
 
 namespace
 {
@@ -203,8 +204,14 @@ void Foam::magDEMInput::refuseMovedEntry
 )
 {
     if (!dict.found(key)) return;
+    OStringStream value;
+    const ITstream& tokens = dict.lookup(key);
+    forAll(tokens, i)
+    {
+        value << (i ? " " : "") << tokens[i];
+    }
     FatalIOErrorInFunction(dict)
-        << "Entry '" << key << "' of dictionary " << dict.name() << " ("
-        << dict.lookup(key) << ") is no longer read there: it is set in " << newPlace.c_str()
+        << "Entry '" << key << "' of dictionary " << dict.name() << " (" << value.str().c_str()
+        << ") is no longer read there: it is set in " << newPlace.c_str()
         << " only; remove it and give its value there" << nl << exit(FatalIOError);
 }

@@ -22,6 +22,7 @@ using namespace Foam::magDEMInput;
 const scalar great = 1e300;
 
 using magDEMAdapter::toVec3;
+using magDEMAdapter::toVector;
 
 wordList toWordList(const std::vector<std::string>& names)
 {
@@ -84,7 +85,7 @@ void readMaterial(const fvMesh& mesh, const dictionary& parent, magDEM::SceneSet
     s.solidDensity = material.solidDensity();
     s.liquidDensity = material.liquidDensity();
     s.viscosity = material.viscosity();
-    s.gravity = toVec3(parent.getOrDefault<vector>("gravity", vector(0, 0, -9.81)));
+    s.gravity = toVec3(parent.getOrDefault<vector>("gravity", toVector(s.gravity)));
 }
 
 void readField(const dictionary& parent, magDEM::SceneSettings& s)
@@ -126,7 +127,8 @@ void readField(const dictionary& parent, magDEM::SceneSettings& s)
         s.magnetisation.tabulated.constantAbove =
             checkedWord(mag, "extrapolation", {"none", "constant"}, "none") == "constant";
     }
-    s.dipoleMagnetisationFraction = checkedScalar(mag, "dipoleFraction", 0.0, 1.0, 0.39);
+    s.dipoleMagnetisationFraction =
+        checkedScalar(mag, "dipoleFraction", 0.0, 1.0, s.dipoleMagnetisationFraction);
 }
 
 void readPairLaws(const dictionary& parent, magDEM::SceneSettings& s)

@@ -468,8 +468,8 @@ void Foam::flowModels::cfd3D::checkPisoControls() const
     if (!piso || !piso->found("nCorrectors"))
     {
         FatalIOErrorInFunction(solution)
-            << "Missing entry 'nCorrectors' in dictionary " << solution.name()
-            << "/PISO: flowModel cfd3D needs the number of PISO pressure corrections"
+            << "Missing entry 'nCorrectors' in sub-dictionary PISO of " << solution.name()
+            << ": flowModel cfd3D needs the number of PISO pressure corrections"
             << " per coupling step, e.g. PISO { nCorrectors 3; }" << nl << exit(FatalIOError);
     }
     magDEMInput::checkedLabel(*piso, "nCorrectors", 1, 100, 1);
@@ -483,8 +483,8 @@ void Foam::flowModels::cfd3D::checkSmoothingSolver() const
     if (!solvers || !solvers->isDict(smoothingSolverName))
     {
         FatalIOErrorInFunction(solution)
-            << "Missing sub-dictionary '" << smoothingSolverName << "' in dictionary "
-            << solution.name() << "/solvers: cfd3DProps/smoothing diffusion solves (D4)"
+            << "Missing sub-dictionary '" << smoothingSolverName << "' in sub-dictionary"
+            << " solvers of " << solution.name() << ": cfd3DProps/smoothing diffusion solves (D4)"
             << " with it; a symmetric solver to round-off, e.g. " << smoothingSolverName
             << " { solver PCG; preconditioner DIC; tolerance 1e-15; relTol 0; maxIter 1000; }"
             << nl << exit(FatalIOError);

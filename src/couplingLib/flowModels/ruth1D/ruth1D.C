@@ -1,6 +1,7 @@
 #include "ruth1D.H"
 #include "bedDragLaw.H"
 #include "magDEMCloud.H"
+#include "magDEMAdapter.H"
 #include "dictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
 #include "mathematicalConstants.H"
@@ -33,10 +34,13 @@ bool readConsistentLoading(const Foam::dictionary& props)
 std::vector<double> layerPorosityOf(const Foam::magDEMCloud& cloud)
 {
     const magDEM::VoxelGrid& grid = cloud.voxels().grid();
-    return magDEM::layerPorosity
-    (
-        magDEM::porosityPerCell(cloud.simulation().particles(), grid), grid
-    );
+    return Foam::magDEMAdapter::guarded("computing the layer porosity", [&]
+    {
+        return magDEM::layerPorosity
+        (
+            magDEM::porosityPerCell(cloud.simulation().particles(), grid), grid
+        );
+    });
 }
 
 // The voxel layer holding height z (the bottom or top one outside the grid)

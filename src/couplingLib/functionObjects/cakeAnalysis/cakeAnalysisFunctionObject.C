@@ -193,7 +193,10 @@ bool Foam::functionObjects::cakeAnalysis::execute()
     const magDEM::Particles& particles = cloud ? cloud->simulation().particles() : written;
     const magDEM::VoxelGrid& grid = voxels_->grid();
 
-    const std::vector<double> eps = magDEM::porosityPerCell(particles, grid);
+    const std::vector<double> eps = magDEMAdapter::guarded("computing the porosity", [&]
+    {
+        return magDEM::porosityPerCell(particles, grid);
+    });
     forAll(voxels_->meshCellOfVoxel(), v)
     {
         const label celli = voxels_->meshCellOfVoxel()[v];
@@ -227,7 +230,12 @@ bool Foam::functionObjects::cakeAnalysis::execute()
 
     appendRows
     (
-        state, magDEM::layerPorosity(eps, grid), cake, groups, liquidSpeed, structuring,
+        state,
+        magDEMAdapter::guarded("computing the layer porosity", [&]
+        {
+            return magDEM::layerPorosity(eps, grid);
+        }),
+        cake, groups, liquidSpeed, structuring,
         dipoleStructuring
     );
 
