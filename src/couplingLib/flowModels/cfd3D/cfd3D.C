@@ -170,16 +170,14 @@ Foam::flowModels::cfd3D::cfd3D(const fvMesh& mesh, const dictionary& dict)
     analysisStage_(cost_.add("analysis"))
 {
     using namespace magDEMInput;
-    const dictionary& props = props_;
-    refuseMovedEntry(props, "nCorrectors", "system/fvSolution PISO/nCorrectors");
+    refuseMovedEntry(props_, "nCorrectors", "system/fvSolution PISO/nCorrectors");
     checkPisoControls();
-    smoothing_ = checkedWord(props, "smoothing", {"none", "diffusion"}, "none") == "diffusion";
-    smoothingLength_ = checkedScalar(props, "smoothingLength", 0, 100, smoothingLength_);
-    tortuosityFromCake_ = readTortuosity(props, tortuositySetting_);
-    tortuosity_ = tortuositySetting_;
-    minFluidFraction_ = checkedScalar(props, "minFluidFraction", 1e-3, 0.9, minFluidFraction_);
-    topPatch_ = patchOf(mesh, props, "topPatch", "top");
-    mediumPatch_ = patchOf(mesh, props, "mediumPatch", "filterMedium");
+    smoothing_ = checkedWord(props_, "smoothing", {"none", "diffusion"}, "none") == "diffusion";
+    smoothingLength_ = checkedScalar(props_, "smoothingLength", 0, 100, smoothingLength_);
+    tortuosityFromCake_ = readTortuosity(props_, tortuositySetting_);
+    minFluidFraction_ = checkedScalar(props_, "minFluidFraction", 1e-3, 0.9, minFluidFraction_);
+    topPatch_ = patchOf(mesh, props_, "topPatch", "top");
+    mediumPatch_ = patchOf(mesh, props_, "mediumPatch", "filterMedium");
 
     if (smoothing_)
     {
