@@ -62,10 +62,21 @@ Foam::functionObjects::cakeAnalysis::cakeAnalysis
         "zeroGradient"
     )
 {
-    IOdictionary properties
-    (
-        IOobject("magDEMProperties", runTime.constant(), mesh_, IOobject::MUST_READ)
-    );
+    // the solver's dictionary when it runs in the solver, else (a
+    // post-processing run) read from the case
+    autoPtr<IOdictionary> readHere;
+    const IOdictionary* solverProperties = mesh_.findObject<IOdictionary>("magDEMProperties");
+    if (!solverProperties)
+    {
+        readHere.reset
+        (
+            new IOdictionary
+            (
+                IOobject("magDEMProperties", runTime.constant(), mesh_, IOobject::MUST_READ)
+            )
+        );
+    }
+    const dictionary& properties = solverProperties ? *solverProperties : readHere();
     scene_ = magDEMInput::readSceneSettings(properties, mesh_);
     propsSettings_ = readCakeSettings(properties.subOrEmptyDict("cakeAnalysisProps"));
     voxels_ = std::make_unique<meshVoxels>(mesh_, scene_.domain);
