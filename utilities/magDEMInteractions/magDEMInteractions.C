@@ -80,7 +80,10 @@ int main(int argc, char *argv[])
     if (args.found("B"))
     {
         s.field.fluxDensity = args.get<scalar>("B");
-        if (!args.found("gradB")) s.field.gradient = magDEMInput::referenceGradientPerTesla*s.field.fluxDensity;
+        if (!args.found("gradB"))
+        {
+            s.field.gradient = magDEMInput::referenceGradientPerTesla*s.field.fluxDensity;
+        }
     }
     if (args.found("gradB")) s.field.gradient = args.get<scalar>("gradB");
 
