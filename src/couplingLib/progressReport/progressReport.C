@@ -2,6 +2,8 @@
 #include "magDEMCloud.H"
 #include "dictionaryChecks.H"
 
+#include "magDEM/integrators/Integrator.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -88,7 +90,9 @@ void Foam::progressReport::start(const magDEMCloud& cloud)
     }
     Info<< nl;
     const scalar demStep = sim.timeStep();
-    Info<< "DEM step " << demStep << " s (" << sim.settings().integration.integrator.c_str()
+    const std::string& integrator = sim.settings().integration.integrator;
+    Info<< "DEM step " << demStep << " s (" << integrator.c_str()
+        << (magDEM::isOverdamped(integrator) ? ", at the start: the motion sets it" : "")
         << "), " << time_.deltaTValue()/demStep << " DEM steps per coupling step of "
         << time_.deltaTValue() << " s, " << (time_.endTime().value() - time_.value())/demStep
         << " DEM steps to endTime " << time_.endTime().value() << " s" << nl
