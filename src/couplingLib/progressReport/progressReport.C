@@ -65,9 +65,9 @@ Foam::scalar Foam::progressReport::wallSeconds() const
 }
 
 
-Foam::scalar Foam::progressReport::rate() const
+Foam::scalar Foam::progressReport::rate(scalar wall) const
 {
-    return (time_.value() - startTime_)/max(wallSeconds(), VSMALL);
+    return (time_.value() - startTime_)/max(wall, VSMALL);
 }
 
 
@@ -108,7 +108,7 @@ void Foam::progressReport::printProjection(const magDEMCloud& cloud) const
 {
     const scalar wall = wallSeconds();
     Info<< "Projected wall time to endTime " << time_.endTime().value() << " s: "
-        << (time_.endTime().value() - startTime_)/rate() << " s (measured on the first"
+        << (time_.endTime().value() - startTime_)/rate(wall) << " s (measured on the first"
         << " coupling step: " << wall << " s for "
         << cloud.simulation().stepCount() - startSteps_ << " DEM steps)" << endl;
 }
@@ -120,7 +120,7 @@ void Foam::progressReport::printProgress(const magDEMCloud& cloud) const
     const scalar t = time_.value();
     const scalar endTime = time_.endTime().value();
     const long steps = cloud.simulation().stepCount() - startSteps_;
-    const scalar r = rate();
+    const scalar r = rate(wall);
     Info<< "Progress: t = " << t << " s of " << endTime << " s ("
         << 100*(t - startTime_)/max(endTime - startTime_, VSMALL) << " %), wall " << wall
         << " s, DEM steps " << steps << " (" << steps/max(wall, VSMALL)

@@ -60,8 +60,9 @@ class progressReport
     //- Wall seconds since the first step
     scalar wallSeconds() const;
 
-    //- Simulated seconds per wall second since the first step
-    scalar rate() const;
+    //- Simulated seconds per wall second since the first step, at the
+    //  given wall seconds since it (one reading of the clock per line)
+    scalar rate(scalar wall) const;
 
     //- The line of the current time
     void printProgress(const magDEMCloud& cloud) const;
