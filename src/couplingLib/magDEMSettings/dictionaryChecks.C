@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 #include "FlatOutput.H"
+#include "OStringStream.H"
 
 namespace
 {
@@ -174,4 +175,43 @@ void Foam::magDEMInput::unknownName
         << "Unknown " << key << " '" << given << "' in dictionary "
         << dict.name() << nl << "Valid " << key << " names: "
         << flatOutput(valid) << nl << exit(FatalIOError);
+}
+
+
+void Foam::magDEMInput::warnImplausible
+(
+    const dictionary& dict,
+    const word& key,
+    scalar value,
+    scalar lo,
+    scalar hi,
+    const char* unit
+)
+{
+    if (value >= lo && value <= hi) return;
+    WarningInFunction
+        << "Entry '" << key << "' of dictionary " << dict.name() << " is " << value << ' '
+        << unit << ", outside the plausible range [" << lo << ", " << hi << "] " << unit
+        << " of magnetic filtration: check its unit (SI). The run goes on." << endl;
+}
+
+
+void Foam::magDEMInput::refuseMovedEntry
+(
+    const dictionary& dict,
+    const word& key,
+    const string& newPlace
+)
+{
+    if (!dict.found(key)) return;
+    OStringStream value;
+    const ITstream& tokens = dict.lookup(key);
+    forAll(tokens, i)
+    {
+        value << (i ? " " : "") << tokens[i];
+    }
+    FatalIOErrorInFunction(dict)
+        << "Entry '" << key << "' of dictionary " << dict.name() << " (" << value.str().c_str()
+        << ") is no longer read there: it is set in " << newPlace.c_str()
+        << " only; remove it and give its value there" << nl << exit(FatalIOError);
 }

@@ -3,6 +3,7 @@
 #include "magDEMCloud.H"
 #include "readMagDEMSettings.H"
 #include "dictionaryChecks.H"
+#include "magDEMAdapter.H"
 #include "addToRunTimeSelectionTable.H"
 
 #include "magDEM/analysis/SphereBoxOverlap.hpp"
@@ -61,10 +62,21 @@ Foam::functionObjects::cakeAnalysis::cakeAnalysis
         "zeroGradient"
     )
 {
-    IOdictionary properties
-    (
-        IOobject("magDEMProperties", runTime.constant(), mesh_, IOobject::MUST_READ)
-    );
+    // the solver's dictionary when it runs in the solver, else (a
+    // post-processing run) read from the case
+    autoPtr<IOdictionary> readHere;
+    const IOdictionary* solverProperties = mesh_.findObject<IOdictionary>("magDEMProperties");
+    if (!solverProperties)
+    {
+        readHere.reset
+        (
+            new IOdictionary
+            (
+                IOobject("magDEMProperties", runTime.constant(), mesh_, IOobject::MUST_READ)
+            )
+        );
+    }
+    const dictionary& properties = solverProperties ? *solverProperties : readHere();
     scene_ = magDEMInput::readSceneSettings(properties, mesh_);
     propsSettings_ = readCakeSettings(properties.subOrEmptyDict("cakeAnalysisProps"));
     voxels_ = std::make_unique<meshVoxels>(mesh_, scene_.domain);
@@ -177,16 +189,25 @@ bool Foam::functionObjects::cakeAnalysis::execute()
                 << " (no " << state << "): skipped" << endl;
             return false;
         }
-        written = magDEM::readParticleState(state, scene_.solidDensity);
+        written = magDEMAdapter::guarded("reading the particle state", [&]
+        {
+            return magDEM::readParticleState(state, scene_.solidDensity);
+        });
         liquidSpeed = writtenFiltrateVelocity(mesh_);
         filtrateVelocity = liquidSpeed;
-        magnetisation = magDEM::makeMagnetisationLaw(scene_.magnetisationLaw, scene_.magnetisation)
-            ->massMagnetisation(scene_.field.fluxDensity);
+        magnetisation = magDEMAdapter::guarded("evaluating the magnetisation law", [&]
+        {
+            return magDEM::makeMagnetisationLaw(scene_.magnetisationLaw, scene_.magnetisation)
+                ->massMagnetisation(scene_.field.fluxDensity);
+        });
     }
     const magDEM::Particles& particles = cloud ? cloud->simulation().particles() : written;
     const magDEM::VoxelGrid& grid = voxels_->grid();
 
-    const std::vector<double> eps = magDEM::porosityPerCell(particles, grid);
+    const std::vector<double> eps = magDEMAdapter::guarded("computing the porosity", [&]
+    {
+        return magDEM::porosityPerCell(particles, grid);
+    });
     forAll(voxels_->meshCellOfVoxel(), v)
     {
         const label celli = voxels_->meshCellOfVoxel()[v];
@@ -197,8 +218,10 @@ bool Foam::functionObjects::cakeAnalysis::execute()
     const magDEM::DepositCake cake =
         analyseDeposit(particles, scene_, grid, filtrateVelocity, cakeSettings_);
     const cakeState state = cakeStateOf(cake, scene_.domain);
-    const magDEM::Agglomerates groups =
-        magDEM::findAgglomerates(particles, scene_.domain, agglomerateSettings_);
+    const magDEM::Agglomerates groups = magDEMAdapter::guarded("finding the agglomerates", [&]
+    {
+        return magDEM::findAgglomerates(particles, scene_.domain, agglomerateSettings_);
+    });
     const double meanDiameter = particles.meanDiameter();
     // (S19) with the source's M, and with the M_eff of the dipole moments
     // the model uses (doc/theory/cakeAnalysis.md (C18)); without
@@ -218,7 +241,12 @@ bool Foam::functionObjects::cakeAnalysis::execute()
 
     appendRows
     (
-        state, magDEM::layerPorosity(eps, grid), cake, groups, liquidSpeed, structuring,
+        state,
+        magDEMAdapter::guarded("computing the layer porosity", [&]
+        {
+            return magDEM::layerPorosity(eps, grid);
+        }),
+        cake, groups, liquidSpeed, structuring,
         dipoleStructuring
     );
 
