@@ -17,6 +17,7 @@ option(MAGFILTFOAM_BUILD_BENCH "Build the benchmarks" ON)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(src/magDEM)
+add_subdirectory(src/magDEMVtk)
 if(MAGFILTFOAM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

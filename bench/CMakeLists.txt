@@ -8,3 +8,7 @@ foreach(bench Settle Dipole Filtration)
   add_executable(magDEMBench${bench} ${bench}Bench.cpp)
   target_link_libraries(magDEMBench${bench} PRIVATE magDEMBenchSupport)
 endforeach()
+
+# Particle output: the VTK-library writer against the earlier ASCII one.
+add_executable(magDEMBenchVtkOutput VtkOutputBench.cpp AsciiVtkWriter.cpp)
+target_link_libraries(magDEMBenchVtkOutput PRIVATE magDEMBenchSupport magDEMVtk)

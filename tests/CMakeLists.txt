@@ -7,6 +7,7 @@ add_executable(magDEMTests ${MAGDEM_TEST_SOURCES})
 target_link_libraries(magDEMTests PRIVATE magDEM GTest::gtest_main)
 gtest_discover_tests(magDEMTests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
+add_subdirectory(magDEMVtk)
 add_subdirectory(tools)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cases/CMakeLists.txt)

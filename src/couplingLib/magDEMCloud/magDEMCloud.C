@@ -1,6 +1,7 @@
 #include "magDEMCloud.H"
 #include "flowModel.H"
 #include "readMagDEMSettings.H"
+#include "readVtkOutput.H"
 #include "resolvedSettings.H"
 #include "revision.H"
 #include "caseTable.H"
@@ -96,7 +97,8 @@ Foam::magDEMCloud::magDEMCloud
     {
         writer_ = std::make_unique<magDEM::VtkSeriesWriter>
         (
-            mesh.time().globalPath()/"VTK", "particles"
+            mesh.time().globalPath()/"VTK", "particles",
+            magDEMInput::readVtkOutputSettings(dict, mesh.time())
         );
     }
     magDEM::SceneSettings settings = magDEMInput::readSceneSettings(dict, mesh);
@@ -178,11 +180,7 @@ void Foam::magDEMCloud::writeParticles()
     {
         if (writer_)
         {
-            writer_->write
-            (
-                simulation_->particles(), mesh_.time().value(),
-                simulation_->settings().rotation
-            );
+            writer_->write(*simulation_, mesh_.time().value());
         }
         magDEM::writeParticleState(state, simulation_->particles());
         magDEM::writeEngineState

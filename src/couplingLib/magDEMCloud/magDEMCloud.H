@@ -6,7 +6,9 @@ Description
     The DEM side of magFiltFoam: builds the magDEM scene from
     constant/magDEMProperties and the mesh, prints the force audit, advances
     the particles over each solver time step in DEM substeps, and writes
-    them at every write time: for ParaView as VTK/particles.vtp.series and,
+    them at every write time: for ParaView as VTK/particles.vtp.series (and
+    with vtkOutput/contactNetwork the contacts, VTK/particlesContacts.vtp.series;
+    readVtkOutput.H) and,
     for restarts and post-processing, as <time>/uniform/magDEM/particles.dat
     with the rest of the DEM's state in engineState.dat beside it (contact
     and integrator history, clock, step count, neighbour list;
@@ -35,8 +37,8 @@ SourceFiles
 #include "regIOobject.H"
 #include "cakeState.H"
 
-#include "magDEM/io/VtkWriter.hpp"
 #include "magDEM/scene/Simulation.hpp"
+#include "magDEMVtk/VtkSeriesWriter.hpp"
 
 #include <memory>
 

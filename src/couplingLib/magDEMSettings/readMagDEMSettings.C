@@ -242,7 +242,7 @@ void checkEntries(const dictionary& dict)
             "FoamFile", "flowModel", "ruth1DProps", "cfd3DProps", "cakeAnalysisProps",
             "forceModels", "material", "gravity", "magneticField", "magnetisation",
             "vanDerWaalsProps", "doubleLayerProps", "contactProps", "neighbourSearch",
-            "integration", "walls", "particles"
+            "integration", "walls", "particles", "vtkOutput"
         }
     );
     const std::pair<const char*, wordList> subDictionaries[] =
@@ -286,6 +286,7 @@ void checkEntries(const dictionary& dict)
         {"neighbourSearch", {"cutoffDiameters", "skinDiameters"}},
         {"integration", {"integrator", "timeStep", "timeStepFactor", "slowInterval", "gapStepFraction", "threads"}},
         {"walls", {"filterMedium", "liquidSurface", "filterMediumSliding"}},
+        {"vtkOutput", {"contactNetwork"}},
         {
             "particles",
             {

@@ -2,6 +2,7 @@
 #include "cakeState.H"
 #include "magDEMCloud.H"
 #include "readMagDEMSettings.H"
+#include "readVtkOutput.H"
 #include "dictionaryChecks.H"
 #include "addToRunTimeSelectionTable.H"
 
@@ -80,10 +81,7 @@ bool Foam::functionObjects::cakeAnalysis::read(const dictionary& dict)
 {
     fvMeshFunctionObject::read(dict);
     cakeSettings_ = readCakeSettings(dict, propsSettings_);
-    agglomerateSettings_.gapFraction = magDEMInput::checkedScalar
-    (
-        dict, "agglomerateGap", 0, 10, agglomerateSettings_.gapFraction
-    );
+    agglomerateSettings_ = magDEMInput::readAgglomerateSettings(dict);
     return true;
 }
 
