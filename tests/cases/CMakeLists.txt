@@ -6,7 +6,8 @@ function(add_case_test name script)
   add_test(NAME ${name}
     COMMAND bash ${CASE_TEST_DRIVER} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
             ${CMAKE_CURRENT_BINARY_DIR}/${name})
-  set_tests_properties(${name} PROPERTIES LABELS "case" TIMEOUT 600 ${ARGN})
+  set_tests_properties(${name} PROPERTIES LABELS "case" TIMEOUT 600
+    ENVIRONMENT "VTP_ARRAYS=$<TARGET_FILE:vtpArrays>" ${ARGN})
 endfunction()
 
 add_case_test(case.magFiltFoamTimeLoop timeLoop.sh)
@@ -34,3 +35,4 @@ add_case_test(case.magneticHoldShort magneticHoldShort.sh)
 add_case_test(case.magneticRegimeShort magneticRegimeShort.sh)
 add_case_test(case.magneticRegimeStudyShort magneticRegimeStudyShort.sh)
 add_case_test(case.fuzzInputs fuzz.sh)
+add_case_test(case.renderCake renderCake.sh SKIP_RETURN_CODE 77)

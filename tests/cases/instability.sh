@@ -10,6 +10,6 @@ expectFailure log.magFiltFoam magFiltFoam
 check "diagnosis names the particle" logHas log.magFiltFoam 'unstable at step [0-9]+ .*particle id [0-9]+'
 check "diagnosis names a force model" logHas log.magFiltFoam 'largest force model on it: [a-zA-Z]+'
 check "the frames before the failure are written" test -s VTK/particles.vtp.series
-check "no NaN written" bash -c 'ls VTK/*.vtp > /dev/null && ! grep -rqi nan VTK'
+check "no NaN written" bash -c 'set -o pipefail; for f in VTK/*.vtp; do for a in points velocity force; do "$VTP_ARRAYS" $f $a; done; done | { ! grep -qi nan; }'
 check "remedy: the integrator with exact drag" logHas log.magFiltFoam 'use integrator exponentialVerlet'
 check "remedy: the automatic step" logHas log.magFiltFoam 'set it to 0 for the automatic step'

@@ -8,6 +8,6 @@ check "particles inserted" logHas log.magFiltFoam 'magDEM: [0-9]+ particles in b
 check "DEM advanced 2000 steps" logHas log.magFiltFoam 'steps 2000,'
 check "VTK series written" test -f VTK/particles.vtp.series
 check "series lists the initial and final frames" grep -q '"time" : 0.002' VTK/particles.vtp.series
-check "particle file has the fields" grep -q 'Name="velocity"' VTK/particles_1.vtp
-# the particles moved: the two frames differ
-check "particles moved" bash -c '! cmp -s <(sed -n "/Name=\"position\"/,/DataArray>/p" VTK/particles_0.vtp) <(sed -n "/Name=\"position\"/,/DataArray>/p" VTK/particles_1.vtp)'
+check "particle file has the fields" bash -c '"$VTP_ARRAYS" VTK/particles_1.vtp | grep -q "^point velocity 3 " && "$VTP_ARRAYS" VTK/particles_1.vtp | grep -q "^point agglomerate 1 "'
+# the particles moved: the two frames' positions differ
+check "particles moved" bash -c '! cmp -s <("$VTP_ARRAYS" VTK/particles_0.vtp points) <("$VTP_ARRAYS" VTK/particles_1.vtp points)'
