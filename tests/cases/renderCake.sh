@@ -13,4 +13,4 @@ touch case.foam
 check "renderCake renders" "$MAGFILTFOAM_DIR/tutorials/tools/renderCake" . cake.png
 check "picture written" test -s cake.png
 check "picture's beads coloured by agglomerate, porosity behind" \
-    python3 "$MAGFILTFOAM_DIR/tests/cases/checkCakePicture.py" . cake.png
+    "$MAGFILTFOAM_DIR/tests/cases/checkCakePicture.py" . cake.png

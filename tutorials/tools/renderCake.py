@@ -32,11 +32,19 @@ def fail(message):
     sys.exit("renderCake.py: " + message)
 
 
+def flat(shown):
+    """Ambient light only: every pixel has its colour map's colour exactly."""
+    shown.Ambient = 1.0
+    shown.Diffuse = 0.0
+    shown.Specular = 0.0
+
+
 def lastTime(source, what):
     times = source.TimestepValues
+    times = [float(t) for t in times] if hasattr(times, "__len__") else [float(times)]
     if not times:
         fail("%s has no time steps" % what)
-    return times[-1] if isinstance(times, (list, tuple)) else times
+    return times[-1]
 
 
 def porosityPlane(case, view, time):
@@ -54,6 +62,7 @@ def porosityPlane(case, view, time):
     plane.SliceType.Normal = [0, 1, 0]
     shown = pv.Show(plane, view)
     pv.ColorBy(shown, ("CELLS", "porosity"))
+    flat(shown)
     lut = pv.GetColorTransferFunction("porosity")
     lut.ApplyPreset("Grayscale", True)
     lut.RescaleTransferFunction(0.0, 1.0)
@@ -62,6 +71,10 @@ def porosityPlane(case, view, time):
     bar.Title = "porosity"
     bar.ComponentTitle = ""
     bar.TitleColor = bar.LabelColor = [0, 0, 0]
+    bar.WindowLocation = "Any Location"
+    bar.Position = [0.83, 0.1]
+    bar.RangeLabelFormat = "%.1f"
+    bar.ScalarBarLength = 0.8
     return (lo_x, hi_x, lo_y, hi_y, lo_z, hi_z)
 
 
@@ -87,9 +100,7 @@ def beadSpheres(case, view, time):
     lut.InterpretValuesAsCategories = 1
     lut.Annotations = sum(([str(k), str(k)] for k in range(len(PALETTE))), [])
     lut.IndexedColors = [c / 255.0 for rgb in PALETTE for c in rgb]
-    shown.Ambient = 1.0
-    shown.Diffuse = 0.0
-    shown.Specular = 0.0
+    flat(shown)
     shown.SetScalarBarVisibility(view, False)
     return spheres.GetDataInformation().GetBounds()
 
@@ -110,19 +121,29 @@ def render(case, picture, width, height):
     view.ViewTime = time
     domain = porosityPlane(case, view, time)
     beads = beadSpheres(case, view, time)
-    # Looking along +y at the xz plane, the beads' extent (the cake) filling
-    # the picture, the domain's full width.
-    lo_x, hi_x, lo_y, hi_y = domain[0], domain[1], domain[2], domain[3]
-    lo_z = max(domain[4], beads[4] - 0.05 * (beads[5] - beads[4]))
-    hi_z = min(domain[5], beads[5] + 0.05 * (beads[5] - beads[4]))
-    centre = [0.5 * (lo_x + hi_x), 0.5 * (lo_y + hi_y), 0.5 * (lo_z + hi_z)]
-    view.CameraFocalPoint = centre
-    view.CameraPosition = [centre[0], lo_y - 10.0 * (hi_z - lo_z + hi_x - lo_x), centre[2]]
+    centreX, centreZ, scale = camera(domain, beads, width, height)
+    lo_y, hi_y = domain[2], domain[3]
+    view.CameraFocalPoint = [centreX, 0.5 * (lo_y + hi_y), centreZ]
+    view.CameraPosition = [centreX, lo_y - 20.0 * scale, centreZ]
     view.CameraViewUp = [0, 0, 1]
     view.CameraParallelProjection = 1
-    view.CameraParallelScale = 0.55 * max(hi_z - lo_z, (hi_x - lo_x) * height / float(width))
+    view.CameraParallelScale = scale
     pv.SaveScreenshot(picture, view, ImageResolution=[width, height])
-    print("renderCake.py: %s at t = %g s -> %s" % (case, time, picture))
+    print("renderCake.py: %s at t = %g s -> %s; camera x %.17g z %.17g scale %.17g"
+          % (case, time, picture, centreX, centreZ, scale))
+
+
+def camera(domain, beads, width, height):
+    """Looking along +y at the xz plane (parallel projection): the beads'
+    extent in z (the cake) and the domain's width fill the picture but its
+    right 20 %, where the porosity's colour bar is. Returns the picture
+    centre's x and z and half the picture's height in metres."""
+    lo_x, hi_x = domain[0], domain[1]
+    lo_z = max(domain[4], beads[4] - 0.05 * (beads[5] - beads[4]))
+    hi_z = min(domain[5], beads[5] + 0.05 * (beads[5] - beads[4]))
+    scale = 0.55 * max(hi_z - lo_z, (hi_x - lo_x) / 0.8 * height / float(width))
+    halfWidth = scale * width / float(height)
+    return 0.5 * (lo_x + hi_x) + 0.2 * halfWidth, 0.5 * (lo_z + hi_z), scale
 
 
 if __name__ == "__main__":
