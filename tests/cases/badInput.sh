@@ -40,6 +40,13 @@ check "overdampedImplicit without drag is refused with the remedy" logHas log.ov
     "integrator overdampedImplicit moves beads by their drag, but the drag model is off; add drag"
 
 cp props.orig $props
+setEntry $props vtkOutput "{ contactNetwork maybe; }"
+expectFailure log.contactNetwork magFiltFoam
+check "contactNetwork names the entry and the value" logHas log.contactNetwork \
+    "Unknown contactNetwork 'maybe' in dictionary .*vtkOutput"
+check "contactNetwork lists the valid values" logHas log.contactNetwork "Valid contactNetwork names: .*on.*off"
+
+cp props.orig $props
 setEntry $props integration/gapStepFraction 0
 expectFailure log.gapStep magFiltFoam
 check "gapStepFraction range error" logHas log.gapStep "Entry 'gapStepFraction' of dictionary .*integration.? is 0; expected a value in \[0.001, 10\]"

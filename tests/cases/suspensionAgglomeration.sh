@@ -11,3 +11,4 @@ check "series lists the initial and final frames" grep -q '"time" : 0.002' VTK/p
 check "particle file has the fields" bash -c '"$VTP_ARRAYS" VTK/particles_1.vtp | grep -q "^point velocity 3 " && "$VTP_ARRAYS" VTK/particles_1.vtp | grep -q "^point agglomerate 1 "'
 # the particles moved: the two frames' positions differ
 check "particles moved" bash -c '! cmp -s <("$VTP_ARRAYS" VTK/particles_0.vtp points) <("$VTP_ARRAYS" VTK/particles_1.vtp points)'
+check "contact network written as lines with their forces" bash -c '"$VTP_ARRAYS" VTK/particlesContacts_1.vtp | grep -q "^cell normalForce 3 [1-9]"'
