@@ -1,4 +1,5 @@
-# Benchmarks of magDEM against the peers (LIGGGHTS, LAMMPS): plain timed
+# Benchmarks of magDEM against the peers (LIGGGHTS, LAMMPS), and of its VTK
+# output (VtkOutputBench.cpp, doc/benchmarks.md "VTK output"): plain timed
 # executables, not tests (nothing here is registered with ctest).
 # bench/runPeerComparison builds them, runs them and the peers, prints the table.
 add_library(magDEMBenchSupport STATIC BenchSupport.cpp)
