@@ -27,6 +27,8 @@
 #include <memory>
 #include <sstream>
 
+#include <unistd.h>
+
 using namespace magDEM;
 
 namespace {
@@ -66,12 +68,22 @@ std::unique_ptr<Simulation> smallScene(bool contact = true)
     return sim;
 }
 
-std::string scratch(const std::string& name)
-{
-    const auto dir = std::filesystem::temp_directory_path() / ("magDEMVtkTest_" + name);
-    std::filesystem::remove_all(dir);
-    return dir.string();
-}
+// A folder of this process (tests of other builds may run at the same
+// time), removed at the end of the test.
+class Scratch {
+public:
+    explicit Scratch(const std::string& name)
+        : path_((std::filesystem::temp_directory_path()
+                 / ("magDEMVtkTest_" + name + "_" + std::to_string(::getpid()))).string())
+    {
+        std::filesystem::remove_all(path_);
+    }
+    ~Scratch() { std::filesystem::remove_all(path_); }
+    const std::string& path() const { return path_; }
+
+private:
+    std::string path_;
+};
 
 vtkSmartPointer<vtkPolyData> readBack(const std::string& path)
 {
@@ -126,7 +138,8 @@ TEST(VtkSeriesWriter, ParticlesReadBackAsWritten)
 {
     const auto sim = smallScene();
     const Particles& p = sim->particles();
-    const std::string dir = scratch("particles");
+    const Scratch scratch("particles");
+    const std::string& dir = scratch.path();
     VtkSeriesWriter writer(dir, "particles");
     const std::string path = writer.write(*sim, 0.5);
     const auto data = readBack(path);
@@ -157,7 +170,8 @@ TEST(VtkSeriesWriter, ContactLinesCarryTheContactLawForces)
 {
     const auto sim = smallScene();
     const Particles& p = sim->particles();
-    const std::string dir = scratch("contacts");
+    const Scratch scratch("contacts");
+    const std::string& dir = scratch.path();
     VtkSeriesWriter writer(dir, "particles", VtkOutputSettings{true, {}});
     writer.write(*sim, 0.5);
     const auto data = readBack(dir + "/particlesContacts_0.vtp");
@@ -208,7 +222,8 @@ TEST(VtkSeriesWriter, ContactLinesCarryTheContactLawForces)
 TEST(VtkSeriesWriter, SeriesListsFramesAndResumes)
 {
     const auto sim = smallScene();
-    const std::string dir = scratch("series");
+    const Scratch scratch("series");
+    const std::string& dir = scratch.path();
     {
         VtkSeriesWriter writer(dir, "particles", VtkOutputSettings{true, {}});
         for (double t : {0.0, 0.1, 0.2}) writer.write(*sim, t);
@@ -228,7 +243,8 @@ TEST(VtkSeriesWriter, SeriesListsFramesAndResumes)
 TEST(VtkSeriesWriter, NoContactModelNoContactLines)
 {
     const auto sim = smallScene(false);
-    const std::string dir = scratch("noContact");
+    const Scratch scratch("noContact");
+    const std::string& dir = scratch.path();
     VtkSeriesWriter writer(dir, "particles", VtkOutputSettings{true, {}});
     writer.write(*sim, 0.0);
     EXPECT_EQ(readBack(dir + "/particlesContacts_0.vtp")->GetNumberOfLines(), 0);
