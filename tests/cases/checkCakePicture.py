@@ -4,7 +4,7 @@ particle file: checkCakePicture.py <case> <picture.png> (the camera read
 from the last line of <case>/log.renderCake)
 
 The beads are flat-shaded in the palette colour of agglomerate id modulo the
-palette length, the porosity in grey. Independent reference: the agglomerate
+palette length, the porosity in grey beside them. Independent reference: the agglomerate
 ids of the last frame of VTK/particles.vtp.series, read with VTK's reader
 ($VTP_ARRAYS). A pixel has palette colour k when every channel is within
 TOLERANCE of it. Checks, with the thresholds below:

@@ -1,11 +1,12 @@
 #!/usr/bin/env pvbatch
-"""Picture of a case at its last written time: the porosity field (from
-case.foam, OpenFOAM's reader; the cakeAnalysis function object writes it)
-on the back plane of the domain, and the beads (VTK/particles.vtp.series) in
-front as spheres of their diameter coloured by agglomerate (the id modulo
-the palette's length: one colour per agglomerate among neighbours, the cake
-one colour). Beads are flat-shaded (ambient light only), so every bead pixel
-has a palette colour exactly; the porosity is in grey.
+"""Picture of a case at its last written time, seen along +y: the beads
+(VTK/particles.vtp.series) as spheres of their diameter coloured by
+agglomerate (the id modulo the palette's length: one colour per agglomerate
+among neighbours, the cake one colour), and beside them, shifted by SHIFT
+domain widths along x, the porosity field on the domain's back plane, in
+grey (from case.foam, OpenFOAM's reader; the cakeAnalysis function object
+writes it). Both are flat-shaded (ambient light only), so every pixel has
+its colour map's colour exactly.
 
 Usage (ParaView's pvbatch; Debian's ParaView is an X build, headless under
 Xvfb):
@@ -26,6 +27,7 @@ PALETTE = [
     (210, 245, 60), (0, 128, 128), (170, 110, 40), (128, 0, 0),
 ]
 BACKGROUND = (255, 255, 255)
+SHIFT = 1.15  # the porosity plane's offset along x, in domain widths
 
 
 def fail(message):
@@ -60,7 +62,10 @@ def porosityPlane(case, view, time):
     plane.SliceType = "Plane"
     plane.SliceType.Origin = [0.5 * (lo_x + hi_x), hi_y - 1e-6 * (hi_y - lo_y), 0.5 * (lo_z + hi_z)]
     plane.SliceType.Normal = [0, 1, 0]
-    shown = pv.Show(plane, view)
+    beside = pv.Transform(Input=plane)
+    beside.Transform = "Transform"
+    beside.Transform.Translate = [SHIFT * (hi_x - lo_x), 0, 0]
+    shown = pv.Show(beside, view)
     pv.ColorBy(shown, ("CELLS", "porosity"))
     flat(shown)
     lut = pv.GetColorTransferFunction("porosity")
@@ -135,19 +140,21 @@ def render(case, picture, width, height):
 
 def camera(domain, beads, width, height):
     """Looking along +y at the xz plane (parallel projection): the beads'
-    extent in z (the cake) and the domain's width fill the picture but its
-    right 20 %, where the porosity's colour bar is. Returns the picture
-    centre's x and z and half the picture's height in metres."""
+    extent in z (the cake), the domain and the porosity plane beside it fill
+    the picture but its right 20 %, where the porosity's colour bar is.
+    Returns the picture centre's x and z and half the picture's height in
+    metres."""
     lo_x, hi_x = domain[0], domain[1]
+    shown = (SHIFT + 1.0) * (hi_x - lo_x)
     lo_z = max(domain[4], beads[4] - 0.05 * (beads[5] - beads[4]))
     hi_z = min(domain[5], beads[5] + 0.05 * (beads[5] - beads[4]))
-    scale = 0.55 * max(hi_z - lo_z, (hi_x - lo_x) / 0.8 * height / float(width))
+    scale = 0.55 * max(hi_z - lo_z, shown / 0.8 * height / float(width))
     halfWidth = scale * width / float(height)
-    return 0.5 * (lo_x + hi_x) + 0.2 * halfWidth, 0.5 * (lo_z + hi_z), scale
+    return lo_x + 0.5 * shown + 0.2 * halfWidth, 0.5 * (lo_z + hi_z), scale
 
 
 if __name__ == "__main__":
     if len(sys.argv) not in (3, 5):
         fail("usage: pvbatch renderCake.py <case> <picture.png> [width height]")
-    size = (int(sys.argv[3]), int(sys.argv[4])) if len(sys.argv) == 5 else (600, 900)
+    size = (int(sys.argv[3]), int(sys.argv[4])) if len(sys.argv) == 5 else (900, 900)
     render(os.path.abspath(sys.argv[1]), sys.argv[2], *size)
