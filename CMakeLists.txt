@@ -15,6 +15,14 @@ option(MAGFILTFOAM_BUILD_TESTS "Build the tests" ON)
 option(MAGFILTFOAM_BUILD_BENCH "Build the benchmarks" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# VTK for the particle output (src/magDEMVtk) and its tests: ParaView's own
+# (Debian's paraview-dev, see etc/setup), whose CMake package lies in
+# ParaView's folder (<libdir>/cmake/paraview-<version>/vtk); found there
+# without loading ParaView's own package (which needs Qt's CMake files).
+find_package(VTK CONFIG REQUIRED
+  NAMES ParaView CONFIGS vtk-config.cmake PATH_SUFFIXES vtk
+  COMPONENTS CommonCore CommonDataModel IOXML)
+message(STATUS "VTK ${VTK_VERSION} from ${VTK_DIR}")
 
 add_subdirectory(src/magDEM)
 add_subdirectory(src/magDEMVtk)
