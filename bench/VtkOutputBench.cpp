@@ -49,7 +49,7 @@ std::unique_ptr<Simulation> denseScene(long n, std::uint64_t seed)
     s.solidDensity = density;
     s.models = ModelSelection{};
     s.models.drag = s.models.magneticGradient = false;
-    s.models.vanDerWaals = s.models.doubleLayer = s.models.dipole = false;
+    s.switchOffPairLaws();
     s.neighbours.cutoffDiameters = 1.0;
     s.neighbours.skinDiameters = 0.1;
     s.integration.timeStep = 1e-9;

@@ -46,7 +46,7 @@ std::unique_ptr<Simulation> smallScene(bool contact = true)
     s.domain.periodicY = false;
     s.models = ModelSelection{};
     s.models.gravity = s.models.drag = s.models.magneticGradient = false;
-    s.models.vanDerWaals = s.models.doubleLayer = s.models.dipole = false;
+    s.switchOffPairLaws();
     s.models.contact = contact;
     s.walls.filterMedium = s.walls.liquidSurface = false;
     s.neighbours.cutoffDiameters = 1.0;
