@@ -37,6 +37,7 @@ SourceFiles
 #include "regIOobject.H"
 #include "cakeState.H"
 
+#include "magDEM/scene/ForceAudit.hpp"
 #include "magDEM/scene/Simulation.hpp"
 #include "magDEMVtk/VtkSeriesWriter.hpp"
 
@@ -57,6 +58,7 @@ class magDEMCloud
     //  (every processor holds all the particles; doc/ARCHITECTURE.md)
     std::unique_ptr<magDEM::VtkSeriesWriter> writer_;
     std::unique_ptr<meshVoxels> voxels_;
+    magDEM::ForceAudit audit_;    // of the scene at the start, printed then
     scalar liquidSpeed_ = 0;
     scalar filtrateVelocity_ = 0;
 
@@ -96,6 +98,9 @@ public:
 
     //- Report of the step: particles, substeps, neighbour pairs
     void report() const;
+
+    //- The force audit of the scene at the start
+    const magDEM::ForceAudit& audit() const { return audit_; }
 
     //- The mesh as the voxel grid of the cake analysis
     const meshVoxels& voxels() const { return *voxels_; }
