@@ -1,4 +1,5 @@
-# Benchmarks of magDEM against the peers (LIGGGHTS, LAMMPS): plain timed
+# Benchmarks of magDEM against the peers (LIGGGHTS, LAMMPS), and of its VTK
+# output (VtkOutputBench.cpp, doc/benchmarks.md "VTK output"): plain timed
 # executables, not tests (nothing here is registered with ctest).
 # bench/runPeerComparison builds them, runs them and the peers, prints the table.
 add_library(magDEMBenchSupport STATIC BenchSupport.cpp)
@@ -8,3 +9,7 @@ foreach(bench Settle Dipole Filtration)
   add_executable(magDEMBench${bench} ${bench}Bench.cpp)
   target_link_libraries(magDEMBench${bench} PRIVATE magDEMBenchSupport)
 endforeach()
+
+# Particle output: the VTK-library writer against the earlier ASCII one.
+add_executable(magDEMBenchVtkOutput VtkOutputBench.cpp AsciiVtkWriter.cpp)
+target_link_libraries(magDEMBenchVtkOutput PRIVATE magDEMBenchSupport magDEMVtk)

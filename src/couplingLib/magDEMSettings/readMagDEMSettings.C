@@ -256,7 +256,7 @@ void checkEntries(const dictionary& dict)
     {
         "FoamFile", "flowModel", "ruth1DProps", "cfd3DProps", "cakeAnalysisProps",
         "forceModels", "material", "gravity", "magneticField", "magnetisation",
-        "contactProps", "neighbourSearch", "integration", "walls", "particles"
+        "contactProps", "neighbourSearch", "integration", "walls", "particles", "vtkOutput"
     };
     for (const char* name : magDEM::pairLawNames()) topLevel.append(propsName(name));
     checkKnownEntries(dict, topLevel);
@@ -297,6 +297,7 @@ void checkEntries(const dictionary& dict)
         {"neighbourSearch", {"cutoffDiameters", "skinDiameters"}},
         {"integration", {"integrator", "timeStep", "timeStepFactor", "slowInterval", "gapStepFraction", "threads"}},
         {"walls", {"filterMedium", "liquidSurface", "filterMediumSliding"}},
+        {"vtkOutput", {"contactNetwork"}},
         {
             "particles",
             {
