@@ -21,17 +21,11 @@ bench::bedProfile (bench/BenchSupport.cpp) computes the same for magDEM.
 import argparse
 import math
 
+import liggghtsDump
+
 
 def readDump(path):
-    with open(path) as dump:
-        lines = dump.read().splitlines()
-    for k, line in enumerate(lines):
-        if line.startswith("ITEM: BOX BOUNDS"):
-            box = [tuple(float(v) for v in lines[k + axis].split()[:2]) for axis in (1, 2, 3)]
-        elif line.startswith("ITEM: ATOMS"):
-            column = {name: j for j, name in enumerate(line.split()[2:])}
-            rows = [row.split() for row in lines[k + 1:] if row.strip()]
-            break
+    box, column, rows = liggghtsDump.readDump(path)
     contacts = column.get("c_contacts", column.get("c_cn"))
     spheres = [(float(r[column["z"]]), float(r[column["radius"]]),
                 float(r[contacts]) if contacts is not None else math.nan) for r in rows]

@@ -12,6 +12,8 @@ and Velocities (id vx vy vz, angular velocities zero).
 """
 import argparse
 
+import liggghtsDump
+
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -22,15 +24,7 @@ def main():
     parser.add_argument("--density", type=float, default=2500.0, help="kg/m^3")
     args = parser.parse_args()
 
-    with open(args.dump) as dump:
-        lines = dump.read().splitlines()
-    for k, line in enumerate(lines):
-        if line.startswith("ITEM: BOX BOUNDS"):
-            box = [tuple(float(v) for v in lines[k + axis].split()[:2]) for axis in (1, 2, 3)]
-        elif line.startswith("ITEM: ATOMS"):
-            column = {name: j for j, name in enumerate(line.split()[2:])}
-            rows = [row.split() for row in lines[k + 1:] if row.strip()]
-            break
+    box, column, rows = liggghtsDump.readDump(args.dump)
     (xlo, xhi), (ylo, yhi), (zlo, zhi) = box
     lx, ly = xhi - xlo, yhi - ylo
     shifts = [(i * lx, j * ly) for i in range(args.kx) for j in range(args.ky)]
