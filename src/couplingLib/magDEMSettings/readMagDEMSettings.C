@@ -89,12 +89,6 @@ void readForceModels(const dictionary& dict, magDEM::SceneSettings& s)
     }
 }
 
-// The dictionary of a pair law's parameters: <name>Props.
-word propsName(const char* lawName)
-{
-    return word(word(lawName) + "Props");
-}
-
 // Reads each parameter a pair law visits (PairLaw.hpp) from its dictionary,
 // within the law's range; an absent entry keeps the reference scene's value.
 struct ParameterReader

@@ -47,6 +47,12 @@ namespace magDEMInput
 //  only B is given
 constexpr scalar referenceGradientPerTesla = 38.2;
 
+//- The dictionary of a pair law's parameters: <name>Props
+inline word propsName(const char* lawName)
+{
+    return word(word(lawName) + "Props");
+}
+
 //- Scene settings from the dictionary and the mesh bounds
 magDEM::SceneSettings readSceneSettings(const dictionary& dict, const fvMesh& mesh);
 

@@ -92,7 +92,7 @@ void addPairLaws(dictionary& d, const magDEM::SceneSettings& s)
         using Law = typename std::decay_t<decltype(setting)>::Law;
         dictionary props;
         Law::visitParameters(setting.params, ParameterWriter{props});
-        if (!props.empty()) d.add(word(word(Law::name) + "Props"), props);
+        if (!props.empty()) d.add(magDEMInput::propsName(Law::name), props);
     });
 }
 

@@ -114,9 +114,8 @@ void Foam::progressReport::printProjection(const magDEMCloud& cloud) const
 }
 
 
-void Foam::progressReport::printProgress(const magDEMCloud& cloud) const
+void Foam::progressReport::printProgress(const magDEMCloud& cloud, scalar wall) const
 {
-    const scalar wall = wallSeconds();
     const scalar t = time_.value();
     const scalar endTime = time_.endTime().value();
     const long steps = cloud.simulation().stepCount() - startSteps_;
@@ -143,7 +142,7 @@ void Foam::progressReport::stepDone(const magDEMCloud& cloud)
         : stepsSinceReport_ >= interval_;
     if (due)
     {
-        printProgress(cloud);
+        printProgress(cloud, wall);
         lastReportWall_ = wall;
         stepsSinceReport_ = 0;
     }

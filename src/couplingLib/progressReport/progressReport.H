@@ -64,8 +64,8 @@ class progressReport
     //  given wall seconds since it (one reading of the clock per line)
     scalar rate(scalar wall) const;
 
-    //- The line of the current time
-    void printProgress(const magDEMCloud& cloud) const;
+    //- The line of the current time, at wall seconds since the first step
+    void printProgress(const magDEMCloud& cloud, scalar wall) const;
 
     //- After the first coupling step: the wall time to endTime at its rate
     void printProjection(const magDEMCloud& cloud) const;

@@ -23,10 +23,10 @@ ContactNetwork contactNetwork(const Simulation& simulation)
             const double overlap = ai + aj - r;
             if (overlap <= 0.0) continue;
             const Vec3 n = rij / r;
-            Vec3 vContact = p.velocity[i] - p.velocity[j];
-            if (rotation) // (R1), (R2) of doc/models/rotation.md
-                vContact -= ((ai - 0.5 * overlap) * p.angularVelocity[i]
-                             + (aj - 0.5 * overlap) * p.angularVelocity[j]).cross(n);
+            const Vec3 vContact = rotation ? Contact::contactPointVelocity(p.velocity[i], p.velocity[j],
+                                                                           p.angularVelocity[i], p.angularVelocity[j],
+                                                                           ai, aj, overlap, n)
+                                           : Vec3(p.velocity[i] - p.velocity[j]);
             const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
             Vec3 spring = list.history().empty() ? Vec3::Zero() : list.history()[k];
             const Contact::Parts f =

@@ -105,6 +105,17 @@ struct Contact {
 
     static double reducedRadius(double ai, double aj) { return ai * aj / (ai + aj); }
 
+    // Velocity of sphere i relative to sphere j at their contact point, n
+    // from j to i, with spins wi, wj: (R1), (R2) of doc/models/rotation.md,
+    // lever arms a - overlap/2.
+    static Vec3 contactPointVelocity(const Vec3& vi, const Vec3& vj, const Vec3& wi, const Vec3& wj,
+                                     double ai, double aj, double overlap, const Vec3& n)
+    {
+        Vec3 v = vi - vj;
+        v -= ((ai - 0.5 * overlap) * wi + (aj - 0.5 * overlap) * wj).cross(n);
+        return v;
+    }
+
     // delta* = allowedOverlapFraction d_ij of (S8), m.
     static double allowedOverlap(const Params& p, double ai, double aj)
     {

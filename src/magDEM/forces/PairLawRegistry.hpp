@@ -44,13 +44,12 @@ template <class... Laws>
 struct SettingsOf<LawList<Laws...>> {
     using type = std::tuple<LawSetting<Laws>...>;
 };
-template <class Law, class List>
-struct IndexOf;
-template <class Law, class... Laws>
-struct IndexOf<Law, LawList<Law, Laws...>> : std::integral_constant<std::size_t, 0> {};
-template <class Law, class Other, class... Laws>
-struct IndexOf<Law, LawList<Other, Laws...>>
-    : std::integral_constant<std::size_t, 1 + IndexOf<Law, LawList<Laws...>>::value> {};
+template <class List>
+struct InstancesOf;
+template <class... Laws>
+struct InstancesOf<LawList<Laws...>> {
+    using type = std::tuple<Laws...>;
+};
 template <class F, class... Laws>
 void forEach(LawList<Laws...>, F&& f)
 {
@@ -59,10 +58,8 @@ void forEach(LawList<Laws...>, F&& f)
 } // namespace detail
 
 using PairLawSettings = detail::SettingsOf<PairLawTypes>::type;
-
-// Position of a law in the table (the index of its force breakdown entry).
-template <class Law>
-inline constexpr std::size_t pairLawIndex = detail::IndexOf<Law, PairLawTypes>::value;
+// One instance of every law of the table (a scene's laws).
+using PairLawInstances = detail::InstancesOf<PairLawTypes>::type;
 
 // f(static_cast<Law*>(nullptr)) for every law of the table, in its order.
 template <class F>

@@ -334,10 +334,11 @@ Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
             Vec3 history = Vec3::Zero(); // elastic and damping part; the spring is not replayed
             const double meff = p.mass[i] * p.mass[j] / (p.mass[i] + p.mass[j]);
             const double overlap = ai + aj - r;
-            Vec3 vContact = p.velocity[i] - p.velocity[j];
-            if (settings_.rotation) // (R1), (R2) of doc/models/rotation.md
-                vContact -= ((ai - 0.5 * overlap) * p.angularVelocity[i]
-                             + (aj - 0.5 * overlap) * p.angularVelocity[j]).cross(rij / r);
+            const Vec3 vContact = settings_.rotation
+                                      ? Contact::contactPointVelocity(p.velocity[i], p.velocity[j],
+                                                                      p.angularVelocity[i], p.angularVelocity[j],
+                                                                      ai, aj, overlap, rij / r)
+                                      : Vec3(p.velocity[i] - p.velocity[j]);
             b.contact += contact_.force(rij / r, overlap, vContact, meff, ai, aj, history, timeStep_);
         }
     }

@@ -122,13 +122,7 @@ private:
 
     // The pair laws acting across a gap: an instance of every row of the
     // registry (used when on in settings_.pairLaws).
-    template <class List>
-    struct LawsOf;
-    template <class... Laws>
-    struct LawsOf<LawList<Laws...>> {
-        using type = std::tuple<Laws...>;
-    };
-    LawsOf<PairLawTypes>::type pairLaws_;
+    PairLawInstances pairLaws_;
     Contact contact_;
     Walls walls_;
     // Monodisperse scene: the contact constants of every pair and of the
