@@ -80,11 +80,11 @@ void writePolyData(vtkPolyData* data, const std::string& path)
         throw std::runtime_error("cannot write VTK file '" + path + "'");
 }
 
-void writeParticles(const Simulation& sim, const AgglomerateSettings& bonds, const std::string& path)
+void writeParticles(const Particles& p, const Domain& domain, bool rotation,
+                    const AgglomerateSettings& bonds, const std::string& path)
 {
-    const Particles& p = sim.particles();
     const Index n = p.size();
-    const std::vector<Index> agglomerate = findAgglomerates(p, sim.domain(), bonds).label;
+    const std::vector<Index> agglomerate = findAgglomerates(p, domain, bonds).label;
 
     vtkNew<vtkPoints> points;
     points->SetData(viewOf("position", p.position));
@@ -97,7 +97,7 @@ void writeParticles(const Simulation& sim, const AgglomerateSettings& bonds, con
     fields->AddArray(viewOf("velocity", p.velocity));
     fields->AddArray(viewOf("force", p.force));
     fields->AddArray(integerViewOf<vtkTypeInt32Array>("agglomerate", agglomerate));
-    if (sim.settings().rotation) fields->AddArray(viewOf("angularVelocity", p.angularVelocity));
+    if (rotation) fields->AddArray(viewOf("angularVelocity", p.angularVelocity));
     fields->SetActiveScalars("diameter");
     writePolyData(data, path);
 }
@@ -157,7 +157,8 @@ std::string VtkSeriesWriter::write(const Simulation& simulation, double time)
 {
     const std::string frame = "_" + std::to_string(particleIndex_.frameCount()) + ".vtp";
     const std::string particles = stem_ + frame;
-    writeParticles(simulation, settings_.agglomerates, directory_ + "/" + particles);
+    writeParticles(simulation.particles(), simulation.domain(), simulation.settings().rotation,
+                   settings_.agglomerates, directory_ + "/" + particles);
     particleIndex_.add(particles, time);
     if (settings_.contactNetwork) {
         const std::string contacts = stem_ + "Contacts" + frame;
@@ -165,6 +166,18 @@ std::string VtkSeriesWriter::write(const Simulation& simulation, double time)
         contactIndex_.add(contacts, time);
     }
     return directory_ + "/" + particles;
+}
+
+std::string VtkSeriesWriter::write(const Particles& particles, const Domain& domain, bool rotation,
+                                   double time)
+{
+    if (settings_.contactNetwork)
+        throw std::invalid_argument("magDEM: the contact network is written from a simulation,"
+                                    " not from particles alone");
+    const std::string name = stem_ + "_" + std::to_string(particleIndex_.frameCount()) + ".vtp";
+    writeParticles(particles, domain, rotation, settings_.agglomerates, directory_ + "/" + name);
+    particleIndex_.add(name, time);
+    return directory_ + "/" + name;
 }
 
 void VtkSeriesWriter::resume(double t)

@@ -19,6 +19,8 @@
 #pragma once
 
 #include "magDEM/analysis/Agglomerates.hpp"
+#include "magDEM/core/Domain.hpp"
+#include "magDEM/core/Particles.hpp"
 #include "magDEM/io/SeriesIndex.hpp"
 
 #include <string>
@@ -40,6 +42,12 @@ public:
     // the path of the particle file. Throws std::runtime_error naming the
     // file if VTK cannot write it.
     std::string write(const Simulation& simulation, double time);
+
+    // The same frame from particles alone (a distributed scene gathered on
+    // one processor), in the box `domain`, angularVelocity with rotation;
+    // without the contact network (std::invalid_argument if the settings
+    // ask for it).
+    std::string write(const Particles& particles, const Domain& domain, bool rotation, double time);
 
     // Continue existing series from time t (SeriesIndex::resume).
     void resume(double t);

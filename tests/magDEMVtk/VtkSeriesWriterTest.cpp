@@ -249,3 +249,24 @@ TEST(VtkSeriesWriter, NoContactModelNoContactLines)
     writer.write(*sim, 0.0);
     EXPECT_EQ(readBack(dir + "/particlesContacts_0.vtp")->GetNumberOfLines(), 0);
 }
+
+// The frame from particles alone (a distributed scene gathered on one
+// processor) is the frame of the simulation that holds them: the same
+// bytes; and it refuses the contact network, which needs the simulation.
+TEST(VtkSeriesWriter, ParticlesAloneWriteTheSimulationsFrame)
+{
+    const auto sim = smallScene();
+    const Scratch scratch("particlesAlone");
+    VtkSeriesWriter fromSimulation(scratch.path() + "/simulation", "particles");
+    VtkSeriesWriter fromParticles(scratch.path() + "/particles", "particles");
+    const std::string a = fromSimulation.write(*sim, 0.5);
+    const std::string b = fromParticles.write(sim->particles(), sim->domain(), sim->settings().rotation, 0.5);
+    EXPECT_EQ(text(a), text(b));
+    EXPECT_EQ(text(scratch.path() + "/simulation/particles.vtp.series"),
+              text(scratch.path() + "/particles/particles.vtp.series"));
+
+    VtkOutputSettings withContacts;
+    withContacts.contactNetwork = true;
+    VtkSeriesWriter contacts(scratch.path() + "/contacts", "particles", withContacts);
+    EXPECT_THROW(contacts.write(sim->particles(), sim->domain(), true, 0.5), std::invalid_argument);
+}
