@@ -77,7 +77,9 @@ void HistoryTransfer::collect(const std::vector<Index>& offsets,
             if (history[k] == Vec3::Zero()) continue;
             const Index b = newIndexOfOld_[neighbours[k]];
             if (a < 0 || b < 0) continue;
-            entries_.push_back({std::min(a, b), std::max(a, b), history[k]});
+            // The value is the row's displacement relative to the column's
+            // (vRel = v_row - v_column): seen from the other particle it is negated.
+            entries_.push_back({std::min(a, b), std::max(a, b), a < b ? history[k] : Vec3(-history[k])});
         }
     }
 

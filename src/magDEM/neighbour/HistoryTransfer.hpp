@@ -7,7 +7,9 @@
 //
 // Algorithm (O(N + contacts), no hashing per list entry)
 //   collect(): every nonzero entry of the old list is re-expressed in the new
-//     storage indices, as (row = min, column = max, value). The id -> new index
+//     storage indices, as (row = min, column = max, value),
+//     the value negated when the pair's two particles swapped order (a spring
+//     is the row's tangential displacement relative to the column's). The id -> new index
 //     map is the identity when the storage order did not change (the common
 //     case: only positions moved), else a dense table over the id range, or a
 //     hash map when ids are sparse. Entries whose particle no longer exists

@@ -48,8 +48,14 @@ void NeighbourList::checkDomain(const Domain& domain) const
 
 void NeighbourList::build(const Particles& particles, const Domain& domain)
 {
+    build(particles, domain, particles.size());
+}
+
+void NeighbourList::build(const Particles& particles, const Domain& domain, Index rows)
+{
     checkDomain(domain);
     const Index n = particles.size();
+    rows_ = std::min(rows, n);
 
     if (withHistory_ && built_)
         transfer_.collect(offsets_, neighbours_, history_, refIds_, particles.id);
@@ -64,7 +70,7 @@ void NeighbourList::build(const Particles& particles, const Domain& domain)
 
     constexpr auto maxPairs = static_cast<std::size_t>(std::numeric_limits<Index>::max());
     for (Index i = 0; i < n; ++i) {
-        const Index found = searchRow(i);
+        const Index found = i < rows_ ? searchRow(i) : 0;
         if (neighbours_.size() + found > maxPairs)
             throw std::length_error("magDEM::NeighbourList: more pairs than Index can count");
         neighbours_.insert(neighbours_.end(), rowScratch_.begin(), rowScratch_.begin() + found);
@@ -166,25 +172,40 @@ std::vector<PairSpring> NeighbourList::springs() const
 }
 
 void NeighbourList::restore(const Particles& atBuild, const Domain& domain, std::int64_t builds,
-                            const std::vector<PairSpring>& springs)
+                            const std::vector<PairSpring>& springs, Index rows)
 {
     built_ = false; // nothing to carry over: the springs are set below
-    build(atBuild, domain);
+    build(atBuild, domain, rows);
     rebuilds_ = builds;
+    const auto missing = setSprings(springs, false);
+    if (!missing.empty())
+        throw std::invalid_argument("magDEM::NeighbourList: the spring of particles "
+                                    + std::to_string(missing.front().first) + " and "
+                                    + std::to_string(missing.front().second)
+                                    + " has no pair in the list built at the"
+                                      " state's positions");
+}
+
+std::vector<PairSpring> NeighbourList::setSprings(const std::vector<PairSpring>& springs,
+                                                  bool onlyUnset)
+{
+    std::vector<PairSpring> missing;
+    if (springs.empty()) return missing;
     std::unordered_map<ParticleId, Index> indexOf;
-    for (Index i = 0; i < atBuild.size(); ++i) indexOf.emplace(atBuild.id[i], i);
+    for (Index i = 0; i < particleCount(); ++i) indexOf.emplace(refIds_[i], i);
     for (const PairSpring& spring : springs) {
         const auto a = indexOf.find(spring.first), b = indexOf.find(spring.second);
         const bool known = a != indexOf.end() && b != indexOf.end();
         const Index k = known ? entryOf(a->second, b->second) : -1;
-        if (!withHistory_ || k < 0)
-            throw std::invalid_argument("magDEM::NeighbourList: the spring of particles "
-                                        + std::to_string(spring.first) + " and "
-                                        + std::to_string(spring.second)
-                                        + " has no pair in the list built at the"
-                                          " state's positions");
-        history_[k] = spring.value;
+        if (!withHistory_ || k < 0) {
+            missing.push_back(spring);
+            continue;
+        }
+        if (onlyUnset && history_[k] != Vec3::Zero()) continue;
+        // the value is first's displacement relative to second's
+        history_[k] = a->second < b->second ? spring.value : Vec3(-spring.value);
     }
+    return missing;
 }
 
 Index NeighbourList::entryOf(Index a, Index b) const

@@ -30,6 +30,9 @@
 //     every nonzero entry to the same pair of particle ids in the new list
 //     (HistoryTransfer.hpp); a pair that left the list loses its history.
 //     Reset an entry (contact opened) by writing zero: resetHistory(k).
+//   Rows: build(particles, domain, rows) gives rows to the first `rows`
+//     particles only (a processor's own beads; the ghosts after them have
+//     none, so a pair of two ghosts is not in the list).
 //   Restart: springs() gives the nonzero entries by pair ids; restore()
 //     builds the list again at the positions and box of the last build
 //     (buildPositions(), buildDomain()), so the list, its row order and the
@@ -68,6 +71,8 @@ public:
     // Rebuild from scratch, carrying history over by particle ids. Throws
     // std::invalid_argument if a periodic box length is < 2 * listRadius().
     void build(const Particles& particles, const Domain& domain);
+    // The same with rows for the first `rows` particles only (see above).
+    void build(const Particles& particles, const Domain& domain, Index rows);
 
     // True if the list may miss a pair closer than cutoff (see above).
     bool needsRebuild(const Particles& particles) const;
@@ -88,18 +93,24 @@ public:
     const std::vector<Vec3>& history() const { return history_; }
     void resetHistory(Index k) { history_[k].setZero(); } // contact opened
 
-    // The nonzero history entries, in list order.
+    // The nonzero history entries, in list order; a value is the tangential
+    // displacement of `first` relative to `second`.
     std::vector<PairSpring> springs() const;
+    // Put springs (of any orientation) into the entries of their pairs, with
+    // onlyUnset those still zero only; returns the springs whose pair is not
+    // in the list.
+    std::vector<PairSpring> setSprings(const std::vector<PairSpring>& springs, bool onlyUnset);
     // The list as built from `atBuild` (the particles in their current
     // order at their positions of the last build) in `domain`, having been
     // built `builds` times, with the given springs. Throws
     // std::invalid_argument if a spring's pair is not in the list.
     void restore(const Particles& atBuild, const Domain& domain, std::int64_t builds,
-                 const std::vector<PairSpring>& springs);
+                 const std::vector<PairSpring>& springs, Index rows);
     const std::vector<Vec3>& buildPositions() const { return refPositions_; }
     const Domain& buildDomain() const { return domain_; }
 
     Index particleCount() const { return static_cast<Index>(refIds_.size()); }
+    Index rowCount() const { return rows_; } // particles with a row
     Index pairCount() const { return static_cast<Index>(neighbours_.size()); }
     std::int64_t rebuildCount() const { return rebuilds_; } // builds so far
     const LinkedCells& cells() const { return cells_; }
@@ -121,6 +132,7 @@ private:
 
     // State of the last build, for needsRebuild() and the history carry-over.
     bool built_ = false;
+    Index rows_ = 0;
     Domain domain_;
     std::vector<Vec3> refPositions_;
     std::vector<ParticleId> refIds_;

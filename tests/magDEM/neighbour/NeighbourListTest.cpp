@@ -121,13 +121,21 @@ void randomStep(Particles& p, const Domain& box, std::mt19937_64& rng, int step,
             p.position[i] += Vec3(box.periodicX ? L.x() : 0.0, -L.y(), 0.0);
 }
 
+// A spring as seen from the particle of the smaller id (the row's value is
+// the row's displacement relative to the column's).
+Vec3 fromSmallerId(const Particles& p, Index row, Index column, const Vec3& value)
+{
+    return p.id[row] < p.id[column] ? value : Vec3(-value);
+}
+
 std::map<IdPair, Vec3> nonzeroHistory(const NeighbourList& list, const Particles& p)
 {
     std::map<IdPair, Vec3> values;
     for (Index i = 0; i < p.size(); ++i)
         for (Index k = list.offsets()[i]; k < list.offsets()[i + 1]; ++k)
             if (list.history()[k] != Vec3::Zero())
-                values[idPair(p, i, list.neighbours()[k])] = list.history()[k];
+                values[idPair(p, i, list.neighbours()[k])] =
+                    fromSmallerId(p, i, list.neighbours()[k], list.history()[k]);
     return values;
 }
 
@@ -340,7 +348,7 @@ TEST(NeighbourHistory, FollowsIdsThroughRebuildAndSpatialSort)
         for (Index k = list.offsets()[i]; k < list.offsets()[i + 1]; k += 3) {
             const IdPair pair = idPair(p, i, list.neighbours()[k]);
             list.history()[k] = Vec3(pair.first + 0.5, pair.second + 0.25, -1e-7 * k);
-            expected[pair] = list.history()[k];
+            expected[pair] = fromSmallerId(p, i, list.neighbours()[k], list.history()[k]);
         }
     ASSERT_GT(expected.size(), 500u);
 
@@ -365,6 +373,40 @@ TEST(NeighbourHistory, FollowsIdsThroughRebuildAndSpatialSort)
     expectHalfListStructure(list, p);
     EXPECT_EQ(nonzeroHistory(list, p), kept);
     EXPECT_EQ(listPairs(list, p, box, listRadius), referencePairs(p, box, listRadius));
+}
+
+// A spring is the row particle's tangential displacement relative to the
+// column's (it accumulates (v_row - v_column) dt): when a re-sort puts the
+// other particle first, its row sees the negated value, so the force on each
+// particle stays the same.
+TEST(NeighbourHistory, SpringIsNegatedWhenThePairSwapsOrder)
+{
+    const Domain box = makeBox(Vec3(4.0, 4.0, 4.0));
+    Particles p;
+    p.add(box.lo + Vec3(1.0, 1.0, 1.0), 0.3, 1000.0);
+    p.add(box.lo + Vec3(1.5, 1.2, 1.1), 0.3, 1000.0);
+    NeighbourList list(cutoff, skin);
+    list.build(p, box);
+    ASSERT_EQ(list.pairCount(), 1);
+    const Vec3 spring(1e-7, -2e-7, 3e-7);
+    list.history()[0] = spring;
+    ASSERT_EQ(list.springs().front().first, p.id[0]);
+
+    p.permute({1, 0});
+    list.update(p, box);
+    ASSERT_EQ(list.pairCount(), 1);
+    EXPECT_EQ(list.history()[0], Vec3(-spring));
+    // springs() names the row first: the same physical spring either way
+    const PairSpring s = list.springs().front();
+    EXPECT_EQ(s.first, p.id[0]);
+    EXPECT_EQ(s.value, Vec3(-spring));
+
+    // setSprings takes a spring of either orientation
+    list.history()[0].setZero();
+    list.setSprings({{p.id[1], p.id[0], spring}}, true);
+    EXPECT_EQ(list.history()[0], Vec3(-spring));
+    list.setSprings({{p.id[0], p.id[1], Vec3(2.0 * spring)}}, true); // only unset ones
+    EXPECT_EQ(list.history()[0], Vec3(-spring));
 }
 
 TEST(NeighbourHistory, ResetEntryIsNotCarried)
