@@ -3,6 +3,9 @@ file(GLOB_RECURSE MAGDEM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 add_library(magDEM SHARED ${MAGDEM_SOURCES})
 target_include_directories(magDEM PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(magDEM PUBLIC Eigen3::Eigen)
+# InProcessCommunicator runs a distributed scene's processors as threads.
+find_package(Threads REQUIRED)
+target_link_libraries(magDEM PUBLIC Threads::Threads)
 # Optional: the pair loop on SceneSettings::threads threads (serial by default).
 find_package(OpenMP COMPONENTS CXX)
 if(OpenMP_CXX_FOUND)

@@ -24,6 +24,7 @@ public:
 
     // Send `data` to processor `to` and return what processor `from` sends
     // to this one in the same call (to == from == rank(): data itself).
+    // -1 for either: no processor (nothing sent, or nothing received: empty).
     virtual std::vector<double> sendReceive(int to, const std::vector<double>& data, int from) = 0;
 
     // Over all processors.
@@ -42,7 +43,10 @@ class SerialCommunicator final : public Communicator {
 public:
     int rank() const override { return 0; }
     int size() const override { return 1; }
-    std::vector<double> sendReceive(int, const std::vector<double>& data, int) override { return data; }
+    std::vector<double> sendReceive(int, const std::vector<double>& data, int from) override
+    {
+        return from < 0 ? std::vector<double>{} : data;
+    }
     double sum(double value) override { return value; }
     double max(double value) override { return value; }
     double min(double value) override { return value; }

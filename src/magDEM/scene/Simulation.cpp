@@ -4,6 +4,7 @@
 #include "magDEM/neighbour/SpatialSort.hpp"
 #include "magDEM/scene/ForceAudit.hpp"
 #include "magDEM/scene/PairKernel.hpp"
+#include "magDEM/scene/SimulationHalo.hpp"
 #include "magDEM/scene/TimeStepBounds.hpp"
 
 #include <algorithm>
@@ -16,21 +17,42 @@
 namespace magDEM {
 
 namespace {
+// What the constructor needs of all the processors' beads together.
+struct SceneSizes {
+    std::int64_t count = 0;
+    double meanDiameter = 0.0, smallestDiameter = 0.0, largestDiameter = 0.0;
+    bool uniform = false;          // one diameter and one mass
+    double diameter = 0.0, mass = 0.0; // of every bead, when uniform
+};
 
-double largestDiameter(const Particles& p)
+SceneSizes sceneSizes(const Particles& p, Communicator& comm)
 {
-    double d = 0.0;
-    for (double di : p.diameter) d = std::max(d, di);
-    return d;
+    SceneSizes s;
+    const double inf = std::numeric_limits<double>::infinity();
+    double dMin = inf, dMax = -inf, mMin = inf, mMax = -inf;
+    for (Index i = 0; i < p.size(); ++i) {
+        dMin = std::min(dMin, p.diameter[i]);
+        dMax = std::max(dMax, p.diameter[i]);
+        mMin = std::min(mMin, p.mass[i]);
+        mMax = std::max(mMax, p.mass[i]);
+    }
+    s.count = comm.sum(static_cast<std::int64_t>(p.size()));
+    // One processor: Particles::meanDiameter's order-independent sum.
+    s.meanDiameter = comm.size() == 1 ? p.meanDiameter()
+                                      : comm.sum(p.meanDiameter() * p.size()) / std::max<std::int64_t>(s.count, 1);
+    s.smallestDiameter = comm.min(dMin);
+    s.largestDiameter = comm.max(dMax);
+    const double massMin = comm.min(mMin), massMax = comm.max(mMax);
+    s.uniform = s.count > 0 && s.smallestDiameter == s.largestDiameter && massMin == massMax;
+    s.diameter = s.smallestDiameter;
+    s.mass = massMin;
+    return s;
 }
 
-} // namespace
-
-namespace {
 // The settings with the contact force scale resolved ('auto' -> the audit).
-SceneSettings resolvedSettings(const SceneSettings& settings, const Particles& particles)
+SceneSettings resolvedSettings(const SceneSettings& settings, const SceneSizes& sizes, int processors)
 {
-    if (particles.size() == 0) throw std::invalid_argument("magDEM: the scene has no particles");
+    if (sizes.count == 0) throw std::invalid_argument("magDEM: the scene has no particles");
     if (settings.threads < 1 || (settings.threads > 1 && !Simulation::threadsSupported()))
         throw std::invalid_argument("magDEM: threads = " + std::to_string(settings.threads)
                                     + " is not possible; use 1, or more with a build with OpenMP");
@@ -46,20 +68,24 @@ SceneSettings resolvedSettings(const SceneSettings& settings, const Particles& p
         throw std::invalid_argument(std::string("magDEM: integrator ") + overdampedImplicit
                                     + " bounds each step by the neighbour skin (O5), but"
                                       " neighbourSearch/skinDiameters is 0; set it > 0 (e.g. 0.3)");
+    if (isOverdamped(settings.integration.integrator) && processors > 1)
+        throw std::invalid_argument(std::string("magDEM: integrator ") + overdampedImplicit
+                                    + " solves the whole contact network at once and runs on one"
+                                      " processor; use exponentialVerlet or ABM3 on "
+                                    + std::to_string(processors) + " processors");
     SceneSettings resolved = settings;
     resolved.magnetisation.langevin.solidDensity = settings.solidDensity;
-    resolved.contact.forceScale = resolveForceScale(resolved, particles.meanDiameter(), particles.size());
+    resolved.contact.forceScale = resolveForceScale(resolved, sizes.meanDiameter, sizes.count);
     return resolved;
 }
 
 // The contact constants shared by every pair when all particles have one
 // diameter and one mass (computed as the pair loop would); else nullptr.
-std::unique_ptr<UniformPair> uniformPairOf(const Particles& p, const Contact& contact,
+std::unique_ptr<UniformPair> uniformPairOf(const SceneSizes& sizes, const Contact& contact,
                                            const Contact& surface, double allowedOverlapFraction)
 {
-    const double d = p.diameter.front(), m = p.mass.front();
-    for (Index i = 1; i < p.size(); ++i)
-        if (p.diameter[i] != d || p.mass[i] != m) return nullptr;
+    if (!sizes.uniform) return nullptr;
+    const double d = sizes.diameter, m = sizes.mass;
     const double a = 0.5 * d;
     auto u = std::make_unique<UniformPair>();
     u->contact = contact.coefficients(a, a, m * m / (m + m));
@@ -69,11 +95,31 @@ std::unique_ptr<UniformPair> uniformPairOf(const Particles& p, const Contact& co
     u->surface = surface.wallCoefficients(a, m);
     return u;
 }
+
+// The bounds of the step (T1)-(T4), set by the smallest bead of all processors.
+TimeStepBounds sceneTimeStepBounds(const SceneSettings& settings, const Particles& owned,
+                                   const SceneSizes& sizes, int processors)
+{
+    if (processors == 1) return timeStepBounds(settings, owned);
+    Particles smallest;
+    smallest.add(Vec3::Zero(), sizes.smallestDiameter, settings.solidDensity);
+    return timeStepBounds(settings, smallest);
+}
 } // namespace
 
 Simulation::Simulation(const SceneSettings& settings, Particles particles)
-    : settings_(resolvedSettings(settings, particles)),
-      particles_(std::move(particles)),
+    : Simulation(settings, std::move(particles), std::make_shared<SerialCommunicator>(),
+                 DomainDecomposition::equalSlabs(settings.domain, 1))
+{
+}
+
+Simulation::Simulation(const SceneSettings& settings, Particles owned,
+                       std::shared_ptr<Communicator> communicator, DomainDecomposition slabs)
+    : settings_(resolvedSettings(settings, sceneSizes(owned, *communicator), communicator->size())),
+      particles_(std::move(owned)),
+      communicator_(std::move(communicator)),
+      slabs_(std::move(slabs)),
+      owned_(particles_.size()),
       integrator_(isOverdamped(settings.integration.integrator)
                       ? nullptr : makeIntegrator(settings.integration.integrator)),
       magnetisationLaw_(makeMagnetisationLaw(settings_.magnetisationLaw, settings_.magnetisation)),
@@ -81,16 +127,17 @@ Simulation::Simulation(const SceneSettings& settings, Particles particles)
                            settings_.pairLaws)),
       contact_(settings_.contact),
       walls_(settings_.walls, settings_.contact, settings_.rotation, particles_.size()),
-      uniformPair_(uniformPairOf(particles_, contact_, walls_.surface(),
-                                 settings_.contact.allowedOverlapFraction)),
       pairForces_(settings_.threads)
 {
-    const double dMax = largestDiameter(particles_);
+    const SceneSizes sizes = sceneSizes(particles_, *communicator_);
+    uniformPair_ = uniformPairOf(sizes, contact_, walls_.surface(), settings_.contact.allowedOverlapFraction);
+    const double dMax = sizes.largestDiameter;
     const auto& models = settings_.models;
     cutoffFactor_ = settings_.anyPairLawOn() ? settings_.neighbours.cutoffDiameters : 1.0;
     cutoffDistance_ = cutoffFactor_ * dMax;
     neighbours_ = std::make_unique<NeighbourList>(cutoffDistance_,
                                                   settings_.neighbours.skinDiameters * dMax);
+    if (communicator_->size() > 1) startDistribution();
     drag_.liquidVelocity.assign(particles_.size(), Vec3::Zero());
     if (models.drag) {
         const StokesDrag stokes{{settings_.viscosity}};
@@ -105,17 +152,18 @@ Simulation::Simulation(const SceneSettings& settings, Particles particles)
     }
     updateMagnetisation();
     overdamped_ = !integrator_;
+    const int processors = communicator_->size();
     if (overdamped_) {
         // (O5): no bound but the user's; the first step is the mobility rule's (T1)
         stepBound_ = settings_.integration.timeStep > 0.0 ? settings_.integration.timeStep
                                                           : std::numeric_limits<double>::infinity();
-        proposedStep_ = std::min(stepBound_, timeStepBounds(settings_, particles_).relaxation);
+        proposedStep_ = std::min(stepBound_, sceneTimeStepBounds(settings_, particles_, sizes, processors).relaxation);
         timeStep_ = proposedStep_;
     } else {
         integrator_->setRotation(settings_.rotation);
         stepBound_ = settings_.integration.timeStep > 0.0
                          ? settings_.integration.timeStep
-                         : timeStepBounds(settings_, particles_).automatic();
+                         : sceneTimeStepBounds(settings_, particles_, sizes, processors).automatic();
         timeStep_ = stepBound_;
     }
     wrapPositions(); // the pair loop expects positions in the primary box
@@ -178,8 +226,52 @@ void Simulation::setLiquidSurface(double z, double velocity)
 void Simulation::refreshSlowCadence()
 {
     // Spatial sort keeps neighbours close in memory; history follows the ids.
-    permuteStorage(spatialSortOrder(particles_, settings_.domain, neighbours_->listRadius()));
-    neighbours_->build(particles_, settings_.domain);
+    // Distributed: the owned beads only, the ghosts come after them.
+    if (distributed()) {
+        dropGhosts();
+        migrate();
+    }
+    permuteStorage(spatialSortOrder(particles_, pairDomain(), neighbours_->listRadius()));
+    buildList();
+}
+
+void Simulation::rebuildList()
+{
+    if (distributed()) {
+        dropGhosts();
+        migrate();
+    }
+    buildList();
+}
+
+void Simulation::buildList()
+{
+    if (distributed()) exchangeGhosts();
+    neighbours_->build(particles_, pairDomain(), owned_);
+    if (!arrivedSprings_.empty()) {
+        neighbours_->setSprings(arrivedSprings_, true);
+        arrivedSprings_.clear();
+    }
+}
+
+bool Simulation::rebuildNeeded() const
+{
+    const bool here = neighbours_->needsRebuild(particles_);
+    return distributed() ? communicator_->any(here) : here;
+}
+
+Domain Simulation::pairDomain() const
+{
+    if (!distributed()) return settings_.domain;
+    // The slab with its ghosts, widened by the skin that beads may drift
+    // between builds; the cells clamp any bead beyond it.
+    const int r = communicator_->rank();
+    const double reach = neighbours_->listRadius() + neighbours_->skin();
+    Domain slab = settings_.domain;
+    slab.periodicX = false;
+    slab.lo.x() = slabs_.bounds[r] - reach;
+    slab.hi.x() = slabs_.bounds[r + 1] + reach;
+    return slab;
 }
 
 void Simulation::permuteStorage(const std::vector<Index>& order)
@@ -205,6 +297,7 @@ void Simulation::step()
     settings_.domain.hi.z() += walls_.surfaceVelocity() * dt;
     wrapPositions();
     ++steps_;
+    if (distributed()) updateGhosts();
     keepNeighboursCurrent();
     computeForces();
     integrator_->endStep(particles_, drag_, dt);
@@ -217,15 +310,17 @@ void Simulation::keepNeighboursCurrent()
 {
     if (steps_ % settings_.integration.slowInterval == 0)
         refreshSlowCadence();
-    else if (neighbours_->needsRebuild(particles_))
-        neighbours_->build(particles_, settings_.domain);
+    else if (rebuildNeeded())
+        rebuildList();
 }
 
 void Simulation::wrapPositions()
 {
     // Only a particle that left the primary box along a periodic axis moves.
+    // Distributed, x is wrapped when a bead migrates (its slab's pair box is
+    // not periodic).
     const Domain& box = settings_.domain;
-    const bool px = box.periodicX, py = box.periodicY;
+    const bool px = box.periodicX && !distributed(), py = box.periodicY;
     const double xlo = box.lo.x(), xhi = box.hi.x(), ylo = box.lo.y(), yhi = box.hi.y();
     for (auto& x : particles_.position) {
         const bool outside = (px & ((x.x() < xlo) | (x.x() >= xhi)))
@@ -269,7 +364,7 @@ void Simulation::computeForces()
     maxOverlapRatio_ = 0.0;
     addPairForces(settings_.models.contact);
     if (settings_.models.contact)
-        maxOverlapRatio_ = std::max(maxOverlapRatio_, walls_.addForces(particles_, settings_.domain, *neighbours_,
+        maxOverlapRatio_ = std::max(maxOverlapRatio_, walls_.addForces(particles_, pairDomain(), *neighbours_,
                                                                        uniformPair_.get(), timeStep_));
     largestOverlapRatio_ = std::max(largestOverlapRatio_, maxOverlapRatio_);
 }
@@ -293,7 +388,7 @@ void Simulation::addPairForces(bool withContact)
     loop.cutoffFactor = cutoffFactor_;
     loop.allowedOverlapFraction = settings_.contact.allowedOverlapFraction;
     maxOverlapRatio_ = loop.empty() ? 0.0
-                                    : pairForces_.addForces(particles_, settings_.domain, *neighbours_, loop, timeStep_);
+                                    : pairForces_.addForces(particles_, pairDomain(), *neighbours_, loop, timeStep_);
 }
 
 Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
@@ -313,14 +408,15 @@ Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
     Vec3 spring = walls_.springs()[i];
     Vec3 wallTorque = Vec3::Zero();
     b.walls = settings_.models.contact
-                  ? walls_.forceOn(p, i, settings_.domain, uniformPair_.get(), timeStep_, spring, wallTorque)
+                  ? walls_.forceOn(p, i, pairDomain(), uniformPair_.get(), timeStep_, spring, wallTorque)
                   : Vec3::Zero();
     const PairScene scene{&moment_, settings_.field.direction, false, 0.0};
     const auto on = pairLawsOn(settings_.pairLaws);
     const double ai = 0.5 * d;
+    const Domain box = pairDomain();
     for (Index j = 0; j < p.size(); ++j) {
         if (j == i) continue;
-        const Vec3 rij = settings_.domain.minimumImage(p.position[i] - p.position[j]);
+        const Vec3 rij = box.minimumImage(p.position[i] - p.position[j]);
         const double r = rij.norm();
         const double aj = 0.5 * p.diameter[j];
         if (r < cutoffFactor_ * (ai + aj)) {
@@ -352,6 +448,10 @@ void Simulation::checkStability() const
     // (every stride |v| dt / d at most 1/2, every position finite) is told by
     // the integrator (strideSuspect, noted during its last pass where it can);
     // only otherwise is the worst particle looked for.
+    if (distributed()) {
+        checkStabilityEverywhere();
+        return;
+    }
     if (!integrator_ || !integrator_->stridesLookStable(particles_, timeStep_)) stability::checkStrides(*this);
     stability::checkOverlaps(*this, maxOverlapRatio_);
 }

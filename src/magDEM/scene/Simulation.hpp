@@ -2,6 +2,14 @@
 // contact history, the integrator, the walls and the active force laws;
 // advances the trajectory step by step and stops with a diagnosis
 // (StabilityMonitor.hpp) when it goes unstable.
+//
+// Distributed (doc/theory/parallel.md): constructed with a Communicator of
+// several processors and a DomainDecomposition, a Simulation holds the
+// beads its slab owns, then the ghosts: copies of the neighbouring slabs'
+// beads within one list radius of its faces, whose state follows their
+// owners every step. Beads that left the slab migrate, with their whole
+// state, at every neighbour-list build. particles() holds both, the owned
+// ones first; every per-particle input and output is in that order.
 #pragma once
 
 #include "magDEM/core/Particles.hpp"
@@ -11,6 +19,8 @@
 #include "magDEM/integrators/OverdampedSolver.hpp"
 #include "magDEM/magnetisation/MagnetisationFactory.hpp"
 #include "magDEM/neighbour/NeighbourList.hpp"
+#include "magDEM/parallel/Communicator.hpp"
+#include "magDEM/parallel/DomainDecomposition.hpp"
 #include "magDEM/scene/PairForceDriver.hpp"
 #include "magDEM/scene/SceneSettings.hpp"
 #include "magDEM/scene/SimulationState.hpp"
@@ -31,7 +41,24 @@ struct UniformPair; // PairKernel.hpp
 class Simulation {
 public:
     Simulation(const SceneSettings& settings, Particles particles);
+    // A scene over the processors of `communicator`: every processor
+    // constructs it with the same settings and decomposition and the beads
+    // it owns (ownedBy). One processor: the serial scene.
+    Simulation(const SceneSettings& settings, Particles owned,
+               std::shared_ptr<Communicator> communicator, DomainDecomposition slabs);
     ~Simulation();
+
+    bool distributed() const { return halo_ != nullptr; }
+    Index ownedCount() const { return owned_; } // particles() [0, ownedCount()); ghosts after
+    Communicator& communicator() const { return *communicator_; }
+    long migrations() const { return migrations_; } // beads this processor passed on so far
+    // Per-particle values (one per particles() entry): the ghosts' entries
+    // set to their owners' values; the owned entries increased by the
+    // values their ghost copies hold on the other processors.
+    void copyToGhosts(std::vector<double>& values) const;
+    void copyToGhosts(std::vector<Vec3>& values) const;
+    void addGhostsToOwners(std::vector<double>& values) const;
+    void addGhostsToOwners(std::vector<Vec3>& values) const;
 
     // One step of timeStep() (overdampedImplicit: one accepted step of at
     // most the length its step control proposes, O5).
@@ -54,6 +81,7 @@ public:
     void setTime(double t) { time_ = t; }
 
     // Everything but the particle state that determines the next steps
+    // (distributed: of this processor's owned beads)
     // (SimulationState.hpp). setState continues from a state() of a
     // Simulation of the same settings and particles (in any order: they
     // are put back in the state's order); throws std::invalid_argument if
@@ -65,6 +93,9 @@ public:
     const Particles& particles() const { return particles_; }
     const SceneSettings& settings() const { return settings_; }
     const Domain& domain() const { return settings_.domain; }
+    // The box of the neighbour list and the pair loop: the scene's box, or
+    // distributed the slab with its ghosts (x not periodic there).
+    Domain pairDomain() const;
     const NeighbourList& neighbourList() const { return *neighbours_; }
     double time() const { return time_; }
     long stepCount() const { return steps_; }
@@ -105,7 +136,23 @@ private:
     void checkStateFits(const State& state) const;
     void updateMagnetisation();
     void checkStability() const;
+    void checkStabilityEverywhere() const; // distributed: every processor stops with the diagnosis
     void useTimeStep(double dt);
+    bool rebuildNeeded() const; // by any processor
+    void rebuildList();         // distributed: after migration
+    void buildList();           // distributed: after the ghost exchange
+
+    // Distributed (SimulationDistributed.cpp).
+    struct Halo;
+    void startDistribution(); // checks the decomposition and the owned beads
+    template <class Visit> void forEachParticleArray(IntegratorHistory& history, Visit&& visit);
+    void dropGhosts();
+    void migrate();          // owned beads outside the slab to their new owners
+    void exchangeGhosts();   // the ghosts of the owned beads at their positions
+    void updateGhosts();     // the ghosts' positions, velocities and spins from their owners
+    // positions: shifted through a periodic face
+    template <class T> void copyToGhostsOf(std::vector<T>& values, bool positions = false) const;
+    template <class T> void addGhostsToOwnersOf(std::vector<T>& values) const;
     // overdampedImplicit (OverdampedStep.cpp): one accepted step of at most
     // `longest`; returns its length.
     double overdampedStep(double longest);
@@ -116,6 +163,12 @@ private:
 
     SceneSettings settings_;
     Particles particles_;
+    std::shared_ptr<Communicator> communicator_;
+    DomainDecomposition slabs_;
+    std::unique_ptr<Halo> halo_;  // nullptr: serial
+    Index owned_ = 0;
+    long migrations_ = 0;
+    std::vector<PairSpring> arrivedSprings_; // of migrated beads, set at the next build
     std::unique_ptr<NeighbourList> neighbours_;
     std::unique_ptr<Integrator> integrator_;
     std::unique_ptr<MagnetisationLaw> magnetisationLaw_;

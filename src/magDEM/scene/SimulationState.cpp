@@ -22,26 +22,34 @@ Simulation::State Simulation::state() const
     s.surfaceVelocity = walls_.surfaceVelocity();
     s.listSurfaceHeight = neighbours_->buildDomain().hi.z();
     s.listBuilds = neighbours_->rebuildCount();
-    s.id = particles_.id;
-    s.force = particles_.force;
-    s.torque = particles_.torque;
-    s.wallSpring = walls_.springs();
-    s.listPosition = neighbours_->buildPositions(); // built in the current order
-    s.liquidVelocity = drag_.liquidVelocity;
-    s.dragCoefficient = drag_.coefficient;
+    // The owned beads (distributed: the ghosts follow them)
+    const auto owned = [n = static_cast<std::size_t>(owned_)](auto values) {
+        values.resize(std::min(values.size(), n));
+        return values;
+    };
+    s.id = owned(particles_.id);
+    s.force = owned(particles_.force);
+    s.torque = owned(particles_.torque);
+    s.wallSpring = owned(walls_.springs());
+    s.listPosition = owned(neighbours_->buildPositions()); // built in the current order
+    s.liquidVelocity = owned(drag_.liquidVelocity);
+    s.dragCoefficient = owned(drag_.coefficient);
     s.pairSprings = neighbours_->springs();
-    if (integrator_) s.integrator = integrator_->history();
+    if (integrator_) {
+        s.integrator = integrator_->history();
+        for (auto& array : s.integrator.arrays) array = owned(std::move(array));
+    }
     return s;
 }
 
 void Simulation::checkStateFits(const State& s) const
 {
-    const std::size_t n = particles_.id.size();
+    const auto n = static_cast<std::size_t>(owned_);
     const bool sized = s.id.size() == n && s.force.size() == n && s.torque.size() == n
                        && s.wallSpring.size() == n && s.listPosition.size() == n
                        && s.liquidVelocity.size() == n
-                       && s.dragCoefficient.size() == drag_.coefficient.size();
-    std::vector<ParticleId> mine = particles_.id, theirs = s.id;
+                       && s.dragCoefficient.size() == (drag_.active() ? n : 0);
+    std::vector<ParticleId> mine(particles_.id.begin(), particles_.id.begin() + owned_), theirs = s.id;
     std::sort(mine.begin(), mine.end());
     std::sort(theirs.begin(), theirs.end());
     if (!sized || mine != theirs)
@@ -52,6 +60,7 @@ void Simulation::checkStateFits(const State& s) const
 void Simulation::setState(const State& s)
 {
     checkStateFits(s);
+    if (distributed()) dropGhosts();
     std::unordered_map<ParticleId, Index> indexOf;
     for (Index i = 0; i < particles_.size(); ++i) indexOf.emplace(particles_.id[i], i);
     std::vector<Index> order(s.id.size());
@@ -73,15 +82,20 @@ void Simulation::setState(const State& s)
     settings_.domain.hi.z() = s.surfaceHeight;
     walls_.setSurfaceVelocity(s.surfaceVelocity);
 
-    // the list of the last build, not one at the current positions: the
-    // same pairs in the same order and the same next rebuild
-    Particles atBuild = particles_;
-    atBuild.position = s.listPosition;
-    Domain listDomain = settings_.domain;
-    listDomain.hi.z() = s.listSurfaceHeight;
-    neighbours_->restore(atBuild, listDomain, s.listBuilds, s.pairSprings);
-    walls_.forgetCandidates(); // collected again at the next evaluation
     if (integrator_) integrator_->setHistory(s.integrator);
+
+    // the list of the last build, not one at the current positions: the
+    // same pairs in the same order and the same next rebuild (distributed:
+    // with the ghosts of that build, sent from their owners' positions then)
+    const std::vector<Vec3> current = particles_.position;
+    particles_.position = s.listPosition;
+    if (distributed()) exchangeGhosts();
+    Domain listDomain = pairDomain();
+    listDomain.hi.z() = s.listSurfaceHeight;
+    neighbours_->restore(particles_, listDomain, s.listBuilds, s.pairSprings, owned_);
+    std::copy(current.begin(), current.end(), particles_.position.begin());
+    if (distributed()) updateGhosts();
+    walls_.forgetCandidates(); // collected again at the next evaluation
 }
 
 } // namespace magDEM

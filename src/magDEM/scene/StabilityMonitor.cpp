@@ -56,11 +56,12 @@ namespace stability {
 void checkStrides(const Simulation& sim)
 {
     const Particles& p = sim.particles();
-    for (Index i = 0; i < p.size(); ++i)
+    const Index owned = sim.ownedCount(); // ghosts are their owners' to check
+    for (Index i = 0; i < owned; ++i)
         if (!p.position[i].allFinite()) report(sim, i, "non-finite position");
     double worstStride = 0.0;
     Index worst = 0;
-    for (Index i = 0; i < p.size(); ++i) {
+    for (Index i = 0; i < owned; ++i) {
         const double stride = p.velocity[i].norm() * sim.timeStep() / p.diameter[i];
         if (!(stride <= worstStride)) { worstStride = stride; worst = i; } // catches NaN
     }
@@ -77,7 +78,7 @@ void checkOverlaps(const Simulation& sim, double largestRatio)
     if (largestRatio < unstableOverlapRatio) return;
     const Particles& p = sim.particles();
     const NeighbourList& list = sim.neighbourList();
-    const Domain& box = sim.domain();
+    const Domain box = sim.pairDomain();
     const Contact contact(sim.settings().contact);
     Index worst = 0;
     double worstOverlap = 0.0, worstRatio = -1.0;
@@ -92,7 +93,7 @@ void checkOverlaps(const Simulation& sim, double largestRatio)
     // close unseen), and only beads near the medium touch it.
     const auto& offsets = list.offsets();
     const auto& neighbours = list.neighbours();
-    for (Index i = 0; i < p.size(); ++i) {
+    for (Index i = 0; i < sim.ownedCount(); ++i) {
         const double ai = 0.5 * p.diameter[i];
         for (Index k = offsets[i]; k < offsets[i + 1]; ++k) {
             const Index j = neighbours[k];
