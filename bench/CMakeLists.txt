@@ -10,6 +10,14 @@ foreach(bench Settle Dipole Filtration)
   target_link_libraries(magDEMBench${bench} PRIVATE magDEMBenchSupport)
 endforeach()
 
+# The settle scene distributed over MPI ranks (mpirun -np P magDEMBenchSettle).
+find_package(MPI COMPONENTS CXX)
+if(MPI_CXX_FOUND)
+  target_sources(magDEMBenchSettle PRIVATE MpiCommunicator.cpp)
+  target_compile_definitions(magDEMBenchSettle PRIVATE MAGDEM_BENCH_MPI)
+  target_link_libraries(magDEMBenchSettle PRIVATE MPI::MPI_CXX)
+endif()
+
 # Particle output: the VTK-library writer against the earlier ASCII one.
 add_executable(magDEMBenchVtkOutput VtkOutputBench.cpp AsciiVtkWriter.cpp)
 target_link_libraries(magDEMBenchVtkOutput PRIVATE magDEMBenchSupport magDEMVtk)

@@ -26,13 +26,23 @@
 //   magDEMBenchSettle --n 10000 [--parts ASB] [--steps 2000] [--settle 18000]
 //       [--dense-steps 2000] [--reps 3] [--bed DUMP] [--tile 1] [--dump FILE]
 //       [--seed 1] [--slow-interval 1000] [--threads 1] [--rotation 1]
+//
+// Under mpirun -np P (a build with MPI), parts A and B run distributed over
+// P slabs along x (doc/theory/parallel.md): the RESULT row's "ranks" is P,
+// its time the slowest rank's; MEMORY rows give each rank's resident memory
+// and COMM rows the bytes a rank sends per step.
 #include "BenchSupport.hpp"
+#ifdef MAGDEM_BENCH_MPI
+#include "MpiCommunicator.hpp"
+#endif
 
 #include "magDEM/core/Random.hpp"
 
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <optional>
 
 using namespace magDEM;
@@ -113,10 +123,63 @@ double kineticEnergy(const Particles& p)
     return e;
 }
 
+// The processors of the run: MPI ranks under mpirun, else one.
+struct Processors {
+    std::shared_ptr<Communicator> comm;
+    std::function<std::int64_t()> bytesSent; // by this rank so far
+    bool master() const { return comm->rank() == 0; }
+    int count() const { return comm->size(); }
+};
+
+Processors startProcessors(int& argc, char**& argv)
+{
+#ifdef MAGDEM_BENCH_MPI
+    auto mpi = std::make_shared<bench::MpiCommunicator>(argc, argv);
+    return {mpi, [mpi] { return mpi->bytesSent(); }};
+#else
+    (void)argc, (void)argv;
+    return {std::make_shared<SerialCommunicator>(), [] { return std::int64_t(0); }};
+#endif
+}
+
+std::unique_ptr<Simulation> makeSimulation(const SceneSettings& s, const Particles& all, const Processors& procs)
+{
+    if (procs.count() == 1) return std::make_unique<Simulation>(s, all);
+    const DomainDecomposition slabs = DomainDecomposition::equalSlabs(s.domain, procs.count());
+    return std::make_unique<Simulation>(s, ownedBy(all, slabs, procs.comm->rank()), procs.comm, slabs);
+}
+
+// Steps on every processor; the slowest one's wall time, and this rank's
+// bytes sent per step.
+double timeEverywhere(Simulation& sim, long steps, const Processors& procs, double& bytesPerStep)
+{
+    procs.comm->sum(0.0); // start together
+    const std::int64_t before = procs.bytesSent();
+    const double seconds = bench::timeSteps(sim, steps);
+    bytesPerStep = double(procs.bytesSent() - before) / double(steps);
+    return procs.comm->max(seconds);
+}
+
+void printMemoryAndTraffic(const std::string& part, long n, const Simulation& sim, const Processors& procs,
+                           double bytesPerStep)
+{
+    bench::releaseFreeMemory();
+    const double mb = double(bench::residentBytes()) / 1048576.0;
+    const auto memory = procs.comm->gather({mb, double(sim.ownedCount()), double(sim.particles().size()), bytesPerStep});
+    for (std::size_t r = 0; r < memory.size(); ++r)
+        std::printf("MEMORY\t%s\t%ld\tprocessors=%d\trank=%zu\tresident_MB=%.1f\towned=%.0f\tghosts=%.0f"
+                    "\tsent_bytes_per_step=%.0f\n",
+                    part.c_str(), n, procs.count(), r, memory[r][0], memory[r][1], memory[r][2] - memory[r][1],
+                    memory[r][3]);
+    std::fflush(stdout);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
+    const Processors procs = startProcessors(argc, argv);
+    if (!procs.master() && !std::freopen("/dev/null", "w", stdout)) return 1; // the master reports
     const bench::Options opt(argc, argv);
     const long nRequested = opt.integer("n", 10000);
     const std::string parts = opt.get("parts", "ASB");
@@ -140,11 +203,22 @@ int main(int argc, char** argv)
               << nx << "), threads " << threads << ", slowInterval " << slowInterval << ", rotation "
               << (rotation ? "on" : "off") << "\n";
 
+    if (procs.count() > 1 && parts.find('S') != std::string::npos) {
+        std::cerr << "part S (settling and the bed profile) runs on one processor; "
+                     "use --parts A or B under mpirun, --parts S without\n";
+        return 1;
+    }
+    const int ranks = procs.count() > 1 ? procs.count() : threads;
+
     if (parts.find('A') != std::string::npos)
         for (int rep = 1; rep <= reps; ++rep) {
-            Simulation sim(scene(box), jitteredLattice(nx, seed));
-            bench::printResult("fall", n, threads, steps, rep, bench::timeSteps(sim, steps));
-            if (rep == 1) bench::printListStatistics("fall", sim);
+            auto sim = makeSimulation(scene(box), jitteredLattice(nx, seed), procs);
+            double bytesPerStep = 0.0;
+            bench::printResult("fall", n, ranks, steps, rep, timeEverywhere(*sim, steps, procs, bytesPerStep));
+            if (rep == 1) {
+                bench::printListStatistics("fall", *sim);
+                printMemoryAndTraffic("fall", n, *sim, procs, bytesPerStep);
+            }
         }
 
     std::optional<bench::Bed> settled;
@@ -171,10 +245,14 @@ int main(int argc, char** argv)
         }
         const long nBed = bed.particles.size();
         for (int rep = 1; rep <= reps; ++rep) {
-            Simulation sim(scene(bed.box), bed.particles);
-            bench::printResult("dense", nBed, threads, denseSteps, rep,
-                               bench::timeSteps(sim, denseSteps));
-            if (rep == 1) bench::printListStatistics("dense", sim);
+            auto sim = makeSimulation(scene(bed.box), bed.particles, procs);
+            double bytesPerStep = 0.0;
+            bench::printResult("dense", nBed, ranks, denseSteps, rep,
+                               timeEverywhere(*sim, denseSteps, procs, bytesPerStep));
+            if (rep == 1) {
+                bench::printListStatistics("dense", *sim);
+                printMemoryAndTraffic("dense", nBed, *sim, procs, bytesPerStep);
+            }
         }
     }
     return 0;

@@ -1,0 +1,81 @@
+#include "MpiCommunicator.hpp"
+
+#include <mpi.h>
+
+namespace bench {
+
+MpiCommunicator::MpiCommunicator(int& argc, char**& argv)
+{
+    MPI_Init(&argc, &argv);
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+    MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+MpiCommunicator::~MpiCommunicator() { MPI_Finalize(); }
+
+std::vector<double> MpiCommunicator::sendReceive(int to, const std::vector<double>& data, int from)
+{
+    // The size first, then the values; MPI_PROC_NULL where there is no processor.
+    const int dest = to < 0 ? MPI_PROC_NULL : to, source = from < 0 ? MPI_PROC_NULL : from;
+    long long sending = static_cast<long long>(data.size()), receiving = 0;
+    MPI_Sendrecv(&sending, 1, MPI_LONG_LONG, dest, 0, &receiving, 1, MPI_LONG_LONG, source, 0,
+                 MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    std::vector<double> received(static_cast<std::size_t>(from < 0 ? 0 : receiving));
+    MPI_Sendrecv(data.data(), static_cast<int>(data.size()), MPI_DOUBLE, dest, 1, received.data(),
+                 static_cast<int>(received.size()), MPI_DOUBLE, source, 1, MPI_COMM_WORLD,
+                 MPI_STATUS_IGNORE);
+    if (to >= 0) {
+        bytesSent_ += static_cast<std::int64_t>(data.size() * sizeof(double) + sizeof sending);
+        ++messagesSent_;
+    }
+    return received;
+}
+
+double MpiCommunicator::sum(double value)
+{
+    double total = 0.0;
+    MPI_Allreduce(&value, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    return total;
+}
+
+double MpiCommunicator::max(double value)
+{
+    double m = 0.0;
+    MPI_Allreduce(&value, &m, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    return m;
+}
+
+double MpiCommunicator::min(double value)
+{
+    double m = 0.0;
+    MPI_Allreduce(&value, &m, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+    return m;
+}
+
+std::int64_t MpiCommunicator::sum(std::int64_t value)
+{
+    long long v = value, total = 0;
+    MPI_Allreduce(&v, &total, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
+    return total;
+}
+
+std::vector<std::vector<double>> MpiCommunicator::gather(const std::vector<double>& data)
+{
+    const int count = static_cast<int>(data.size());
+    std::vector<int> counts(rank_ == 0 ? size_ : 0), offsets(rank_ == 0 ? size_ : 0);
+    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);
+    int total = 0;
+    for (int r = 0; r < static_cast<int>(counts.size()); ++r) {
+        offsets[r] = total;
+        total += counts[r];
+    }
+    std::vector<double> all(static_cast<std::size_t>(total));
+    MPI_Gatherv(data.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, 0,
+                MPI_COMM_WORLD);
+    std::vector<std::vector<double>> parts;
+    for (int r = 0; r < static_cast<int>(counts.size()); ++r)
+        parts.emplace_back(all.begin() + offsets[r], all.begin() + offsets[r] + counts[r]);
+    return parts;
+}
+
+} // namespace bench

@@ -1,0 +1,35 @@
+// magDEM benchmarks: the processors of a distributed scene as MPI ranks
+// (mpirun -np N magDEMBenchSettle ...), without OpenFOAM. Counts the bytes
+// each rank sends, for the communication-volume model (doc/theory/parallel.md).
+#pragma once
+
+#include "magDEM/parallel/Communicator.hpp"
+
+#include <cstdint>
+
+namespace bench {
+
+class MpiCommunicator final : public magDEM::Communicator {
+public:
+    // MPI_Init on construction, MPI_Finalize on destruction (one per program).
+    MpiCommunicator(int& argc, char**& argv);
+    ~MpiCommunicator() override;
+
+    int rank() const override { return rank_; }
+    int size() const override { return size_; }
+    std::vector<double> sendReceive(int to, const std::vector<double>& data, int from) override;
+    double sum(double value) override;
+    double max(double value) override;
+    double min(double value) override;
+    std::int64_t sum(std::int64_t value) override;
+    std::vector<std::vector<double>> gather(const std::vector<double>& data) override;
+
+    std::int64_t bytesSent() const { return bytesSent_; }       // by sendReceive, so far
+    std::int64_t messagesSent() const { return messagesSent_; }
+
+private:
+    int rank_ = 0, size_ = 1;
+    std::int64_t bytesSent_ = 0, messagesSent_ = 0;
+};
+
+} // namespace bench
