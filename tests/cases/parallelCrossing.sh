@@ -2,8 +2,9 @@
 # layers of beads in free flight along x and y (contact only, no gravity,
 # no liquid) on 2, 3 and 4 processors, 100 um along x in a 120 um periodic
 # box of slabs 30-60 um wide. The reference is the motion itself: every bead
-# at x0 + v0 t (wrapped into the box), each id on exactly one processor,
-# the one whose slab holds its centre, and the momentum unchanged. The
+# at x0 + v0 t (by periodic image), each id on exactly one processor, the
+# one whose slab holds its centre (up to the migration's lag), and the
+# momentum unchanged. The
 # start is a serial state that decomposePar hands to every processor: the
 # log says that it is split without its (empty) history.
 . "$MAGFILTFOAM_DIR/tests/cases/parallelTestFunctions"
@@ -50,8 +51,10 @@ for n in 2 3 4; do
     check "np $n: every bead at x0 + v0 t" \
         $states ballistic case/0/uniform/magDEM/particles.dat "np$n/merged.dat" \
         4e-4 120e-6 40e-6 1e-12
-    check "np $n: each processor holds its slab's beads" \
-        $states slabs "np$n" 0.0004 $(slabBounds "np$n/log.magFiltFoam")
+    # a bead migrates at the list build after it crossed: by then it is at
+    # most half a skin (0.3 d / 2) and a step (0.25 um) beyond the face
+    check "np $n: each processor holds its slab's beads (to half a skin and a step)" \
+        $states slabs "np$n" 0.0004 1e-6 $(slabBounds "np$n/log.magFiltFoam")
     check "np $n: momentum unchanged" \
         $states momentum case/0/uniform/magDEM/particles.dat "np$n/merged.dat" 1e-12
 done

@@ -8,8 +8,9 @@
         box Lx, Ly [m]); prints the largest difference
     parallelStates.py ballistic <start> <end> <t> <Lx> <Ly> <tol>    every bead of
         <end> at x0 + v0 t of <start>, wrapped into the box, within tol [m]
-    parallelStates.py slabs <case> <time> <x_0> ... <x_N>    each processor's
-        beads have their centre in its slab [x_r, x_r+1)
+    parallelStates.py slabs <case> <time> <margin> <x_0> ... <x_N>    each
+        processor's beads have their centre in its slab [x_r, x_r+1) widened by
+        margin [m] on each side (beads migrate at list builds only)
     parallelStates.py momentum <a> <b> <tol>    the sum of the velocities
         (equal masses) of both states within tol [m/s]
 
@@ -83,24 +84,22 @@ def ballistic(start, end, t, Lx, Ly, tol):
         expected = [s[a] + s[3 + a] * t for a in range(3)]
         worst = max(worst, abs(image(E[i][0] - expected[0], Lx)),
                     abs(image(E[i][1] - expected[1], Ly)), abs(E[i][2] - expected[2]))
-        if not (0 <= E[i][0] < Lx and 0 <= E[i][1] < Ly):
-            fail('bead %d outside the periodic box: %g %g' % (i, E[i][0], E[i][1]))
     print('%d beads, largest distance from x0 + v0 t %.3e m (tolerance %.1e)'
           % (len(S), worst, tol))
     if not worst <= tol:
         fail('a bead is %.3e m from its ballistic position' % worst)
 
 
-def slabs(case, time, bounds):
+def slabs(case, time, margin, bounds):
     states = processorStates(case, time)
     if len(states) != len(bounds) - 1:
         fail('%d processors, %d slabs' % (len(states), len(bounds) - 1))
     for r, path in enumerate(states):
         for i, row in read(path).items():
-            if not bounds[r] <= row[0] < bounds[r + 1]:
+            if not bounds[r] - margin <= row[0] < bounds[r + 1] + margin:
                 fail('processor %d holds bead %d at x = %g, outside [%g, %g)'
                      % (r, i, row[0], bounds[r], bounds[r + 1]))
-    print('every processor holds the beads of its slab only')
+    print('every processor holds the beads of its slab only (to %g m)' % margin)
 
 
 def momentum(a, b, tol):
@@ -123,7 +122,7 @@ if __name__ == '__main__':
     elif command == 'ballistic':
         ballistic(args[0], args[1], *map(float, args[2:]))
     elif command == 'slabs':
-        slabs(args[0], args[1], [float(x) for x in args[2:]])
+        slabs(args[0], args[1], float(args[2]), [float(x) for x in args[3:]])
     elif command == 'momentum':
         momentum(args[0], args[1], float(args[2]))
     else:

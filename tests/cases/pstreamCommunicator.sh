@@ -9,5 +9,5 @@ for n in 2 3; do
         echo "FAILED: pstreamCommunicatorTest on $n processors" >&2
         exit 1
     fi
-    check "np $n: the nine checks passed" test "$(grep -c '^passed:' "log.np$n")" -eq 9
+    check "np $n: the ten checks passed" test "$(grep -c "^passed:" "log.np$n")" -eq 10
 done

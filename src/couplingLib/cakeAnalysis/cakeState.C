@@ -170,13 +170,15 @@ Foam::cakeState Foam::analyseCake
     const magDEM::DepositCakeSettings& settings
 )
 {
+    // the whole scene: the deposit joins beads through contacts across the
+    // processors' slabs (doc/theory/parallel.md, "Coupling on each processor")
     const magDEM::Simulation& sim = cloud.simulation();
     return cakeStateOf
     (
         analyseDeposit
         (
-            sim.particles(), sim.settings(), cloud.voxels().grid(), cloud.filtrateVelocity(),
-            settings
+            cloud.wholeParticles(), sim.settings(), cloud.voxels().grid(),
+            cloud.filtrateVelocity(), settings
         ),
         sim.domain()
     );

@@ -108,7 +108,8 @@ magDEM::DepositCake analyseDeposit
     const magDEM::DepositCakeSettings& settings
 );
 
-//- The cake of the cloud at its filtrate velocity
+//- The cake of the cloud at its filtrate velocity, of the whole scene on
+//  every processor
 cakeState analyseCake(const magDEMCloud& cloud, const magDEM::DepositCakeSettings& settings);
 
 //- The same from an analysis already made

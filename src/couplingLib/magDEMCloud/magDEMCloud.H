@@ -20,6 +20,15 @@ Description
     The cloud is registered on the mesh as "magDEMCloud", so that function
     objects find the particles during the run.
 
+    In a parallel run the DEM is distributed like the mesh
+    (doc/theory/parallel.md): processor r owns the beads whose centre lies
+    in the x-extent of its cells (meshSlabs.H) and sees those of its
+    neighbours within one list radius as ghosts; particles() holds the
+    owned beads, [0, ownedCount()), then the ghosts. Each processor writes
+    its owned beads in processor<r>/<time>/uniform/magDEM; a run starts
+    from the beads of every processor's state (or of a serial state that
+    decomposePar copied to each), merged, each processor keeping its own.
+
     Errors of the DEM (bad settings, an unstable trajectory) stop the run
     with a FatalError carrying the diagnosis; time directories already
     written are kept.
@@ -37,11 +46,14 @@ SourceFiles
 #include "regIOobject.H"
 #include "cakeState.H"
 
+#include "magDEM/parallel/Communicator.hpp"
+#include "magDEM/parallel/DomainDecomposition.hpp"
 #include "magDEM/scene/ForceAudit.hpp"
 #include "magDEM/scene/Simulation.hpp"
 #include "magDEMVtk/VtkSeriesWriter.hpp"
 
 #include <memory>
+#include <string>
 
 namespace Foam
 {
@@ -53,18 +65,38 @@ class magDEMCloud
     public regIOobject
 {
     const fvMesh& mesh_;
+    std::shared_ptr<magDEM::Communicator> communicator_;
+    magDEM::DomainDecomposition slabs_;   // of the mesh's processors
     std::unique_ptr<magDEM::Simulation> simulation_;
+    //- The whole scene gathered (distributed runs), and the DEM step it is of
+    mutable magDEM::Particles whole_;
+    mutable long wholeStep_ = -1;
     //- The VTK series of the whole case, written by the master processor
-    //  (every processor holds all the particles; doc/ARCHITECTURE.md)
+    //  (doc/theory/parallel.md, "Output and restart")
     std::unique_ptr<magDEM::VtkSeriesWriter> writer_;
     std::unique_ptr<meshVoxels> voxels_;
     magDEM::ForceAudit audit_;    // of the scene at the start, printed then
     scalar liquidSpeed_ = 0;
     scalar filtrateVelocity_ = 0;
 
+    //- The beads this processor starts with: the owned ones of the start
+    //  time's state, or of the initial particles; historyLoss, empty when
+    //  the engine state written beside the state belongs to them, says
+    //  why it does not otherwise
+    magDEM::Particles startParticles
+    (
+        const dictionary& dict,
+        const magDEM::SceneSettings& settings,
+        std::string& historyLoss
+    ) const;
+
     //- A continued run: the engine state of the start time, or without
-    //  one (an older version's) the particles alone at the start time
-    void continueFrom(const fileName& engineState);
+    //  one (an older version's, or historyLoss not empty) the particles
+    //  alone at the start time
+    void continueFrom(const fileName& engineState, const std::string& historyLoss);
+
+    //- Owned beads per processor, largest / mean, to the log
+    void printImbalance() const;
 
     //- The resolved settings of the run to the log and to every table
     //  (caseTable provenance)
@@ -112,8 +144,34 @@ public:
     //  (zero without the drag model)
     vector dragOnParticle(label i) const;
 
-    //- Its sum over the particles [N]: at rest, the load they pass on
+    //- Its sum over the owned particles of all processors [N]: at rest,
+    //  the load they pass on
     vector dragOnParticles() const;
+
+    //- Is the DEM split over the processors?
+    bool distributed() const;
+
+    //- The beads this processor owns: particles() [0, ownedCount())
+    label ownedCount() const;
+
+    //- The beads of all processors
+    label totalCount() const;
+
+    //- The whole scene, ordered by id in a distributed run (gathered on
+    //  every processor once per DEM step it is asked for: at the
+    //  analysis cadence only), the particles themselves in a serial one
+    const magDEM::Particles& wholeParticles() const;
+
+    //- Per-particle values (one per particles() entry): the ghosts'
+    //  entries set to their owners' values (nothing in a serial run)
+    void copyToGhosts(List<scalar>& values) const;
+    void copyToGhosts(List<vector>& values) const;
+
+    //- Per-particle values, each processor's part of a sum over cells:
+    //  every copy of a bead (its owner's and the ghosts) the sum of all
+    //  copies' parts (nothing in a serial run)
+    void sumOverCopies(List<scalar>& values) const;
+    void sumOverCopies(List<vector>& values) const;
     //- Superficial filtrate velocity through the medium [m/s], the
     //  reference speed of the deposit (doc/theory/cakeAnalysis.md (C21))
     void setFiltrateVelocity(scalar v) { filtrateVelocity_ = v; }

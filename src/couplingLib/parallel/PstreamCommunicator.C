@@ -35,14 +35,19 @@ std::vector<double> Foam::PstreamCommunicator::sendReceive
 {
     if (!Pstream::parRun())
     {
-        return data;
+        return from < 0 ? std::vector<double>() : data;
     }
     PstreamBuffers buffers(Pstream::commsTypes::nonBlocking);
+    if (to >= 0)
     {
         UOPstream toProcessor(to, buffers);
         toProcessor << toList(data);
     }
     buffers.finishedSends();
+    if (from < 0)
+    {
+        return {};
+    }
     List<scalar> received;
     UIPstream fromProcessor(from, buffers);
     fromProcessor >> received;

@@ -11,7 +11,8 @@ Description
 
     - sendReceive: one PstreamBuffers exchange (non-blocking, binary, so
       that the doubles travel to the last bit; a buffer to this processor
-      itself is copied);
+      itself is copied; processor -1 is none: nothing sent, or an empty
+      buffer received);
     - sum, max, min: reduce over all processors (every processor gets the
       result);
     - gather: gatherList to the master, every processor's buffer in rank

@@ -84,6 +84,8 @@ magDEM::DomainDecomposition Foam::meshSlabs(const fvMesh& mesh)
             << "    The distributed DEM owns the beads of a processor's x-extent"
             << " (doc/theory/parallel.md); in system/decomposeParDict use" << nl
             << "    method simple; coeffs { n (" << Pstream::nProcs() << " 1 1); }" << nl
+            << "    with a number of cells along x that " << Pstream::nProcs()
+            << " divides (simple splits the cells, not the layers, evenly)" << nl
             << exit(FatalError);
     }
 

@@ -10,7 +10,8 @@ Description
     processor count N:
     - sendReceive around the ring both ways, buffers of different lengths
       (processor 0's empty) whose entries are exact functions of the
-      sender's rank, received to the last bit; and to and from itself;
+      sender's rank, received to the last bit; to and from itself; along
+      an open line, where processor -1 (none) sends and receives nothing;
     - sum, max, min of r + 1 + 1/3 (double) and the sum of 2^40 (r + 1)
       (int64, beyond 32 bits): sums N(N+1)/2 (+ N/3), 2^40 N(N+1)/2;
     - gather: on processor 0 N buffers, buffer r of r entries r + k/7;
@@ -91,6 +92,15 @@ int main(int argc, char *argv[])
     (
         "sendReceive to itself: its own buffer",
         comm.sendReceive(r, bufferOf(r + 1), r) == bufferOf(r + 1)
+    );
+    // along an open line: the first has no left neighbour, the last no right
+    const int lineRight = r + 1 < N ? r + 1 : -1;
+    const int lineLeft = r > 0 ? r - 1 : -1;
+    check
+    (
+        "sendReceive along an open line (-1: none): the left one's buffer, nothing at the start",
+        comm.sendReceive(lineRight, bufferOf(r), lineLeft)
+     == (lineLeft < 0 ? std::vector<double>() : bufferOf(lineLeft))
     );
 
     const double n = N;

@@ -382,7 +382,7 @@ void Foam::flowModels::cfd3D::diagnose(const magDEMCloud& cloud)
     const auto& P = cloud.simulation().particles();
     label largest = -1;
     scalar largestForce = 0;
-    for (label i = 0; i < P.size(); ++i)
+    for (label i = 0; i < cloud.ownedCount(); ++i)
     {
         vector fi;
         if (dragToParticles_)
@@ -399,6 +399,10 @@ void Foam::flowModels::cfd3D::diagnose(const magDEMCloud& cloud)
             largestForce = mag(fi);
             largest = i;
         }
+    }
+    if (cloud.distributed())
+    {
+        reduce(dragOnParticles_, sumOp<vector>());
     }
     if (debug && largest >= 0)
     {

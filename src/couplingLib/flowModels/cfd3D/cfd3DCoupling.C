@@ -1,5 +1,7 @@
 // flowModel cfd3D: the exchange between particles and cells,
 // doc/theory/cfd3D.md (D1)-(D4), (D7), (D8), (D13), (D26)-(D30).
+// In a distributed run on the owned and ghost beads and the cells of this
+// processor (doc/theory/parallel.md, "Coupling on each processor").
 
 #include "cfd3D.H"
 #include "bedDragLaw.H"
@@ -17,17 +19,22 @@ void Foam::flowModels::cfd3D::particlesToCells(const magDEMCloud& cloud)
     const magDEM::Particles& P = cloud.simulation().particles();
     const magDEM::VoxelGrid& grid = cloud.voxels().grid();
     const labelList& cellOf = cloud.voxels().meshCellOfVoxel();
-    const label n = P.size();
+    const label n = P.size();  // owned, then ghosts
 
     weights_.build(P, grid, cellOf);
     meanDiameter_ = 0;
-    for (label i = 0; i < n; ++i)
+    for (label i = 0; i < cloud.ownedCount(); ++i)
     {
         meanDiameter_ += P.diameter[i];
     }
-    meanDiameter_ /= max(n, 1);
+    if (cloud.distributed())
+    {
+        reduce(meanDiameter_, sumOp<scalar>());
+    }
+    meanDiameter_ /= max(cloud.totalCount(), 1);
 
-    // (D1) fluid fraction from the exact solid volume per cell
+    // (D1) fluid fraction from the exact solid volume per cell (of the
+    // processor's cells: every bead overlapping them is owned or a ghost)
     const std::vector<double> solid = magDEM::solidVolumePerCell(P, grid);
     const scalar cellVolume = grid.cellVolume();
     scalarField& eps = eps_.primitiveFieldRef();
@@ -46,8 +53,10 @@ void Foam::flowModels::cfd3D::particlesToCells(const magDEMCloud& cloud)
 
     // (D3) drag coefficient of every particle at its fluid fraction (D2)
     // and its slip against the liquid of the last solve
-    const List<scalar> epsAtParticle(weights_.gather(eps_.primitiveField()));
-    const List<vector> liquidOfLastSolve(weights_.gather(U_.primitiveField()));
+    List<scalar> epsAtParticle(weights_.gather(eps_.primitiveField()));
+    List<vector> liquidOfLastSolve(weights_.gather(U_.primitiveField()));
+    cloud.sumOverCopies(epsAtParticle);
+    cloud.sumOverCopies(liquidOfLastSolve);
     beta_.setSize(n);
     List<vector> betaV(n);
     for (label i = 0; i < n; ++i)
@@ -64,6 +73,9 @@ void Foam::flowModels::cfd3D::particlesToCells(const magDEMCloud& cloud)
     {
         correctSelfInducedDrag(cloud, liquidOfLastSolve, betaV);
     }
+    // the ghosts' drag that of their owners (the owners alone are corrected)
+    cloud.copyToGhosts(beta_);
+    cloud.copyToGhosts(betaV);
 
     // (D7), (D8): prorated to the cells, per unit liquid mass
     scalarField& Kd = Kd_.primitiveFieldRef();
@@ -112,7 +124,8 @@ void Foam::flowModels::cfd3D::correctSelfInducedDrag
     }
     selfInduced_->correct
     (
-        P, weights_, slip, material_.viscosity(), material_.liquidDensity(), beta_
+        P, cloud.ownedCount(), cloud.distributed(), weights_, slip, material_.viscosity(),
+        material_.liquidDensity(), beta_
     );
     forAll(betaV, i)
     {
@@ -148,6 +161,7 @@ void Foam::flowModels::cfd3D::cellsToParticles(magDEMCloud& cloud)
     {
         liquidAtParticle_ = weights_.gather(U_.primitiveField());
     }
+    cloud.sumOverCopies(liquidAtParticle_);
 
     // the mean filtrate velocity for the cloud's report (E_S of the cake
     // analysis), then the velocity of every particle

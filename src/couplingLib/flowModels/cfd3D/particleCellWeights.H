@@ -21,10 +21,13 @@ Description
     give each particle the volume mean of a cell field (gather); scatter and
     gather are transposes of each other, so that the momentum the liquid
     loses is the momentum the particles gain to round-off.
-    In a parallel run a processor keeps the entries of its own cells (the
-    voxels of other processors' cells map to -1), normalised by the whole
-    sphere; gather sums the processors' parts, so that every processor
-    gets every particle's mean. The voxel entries hold the same weights on
+    In a parallel run the weights are those of the processor's owned and
+    ghost beads (every bead overlapping its cells is one of them;
+    doc/theory/parallel.md) and a processor keeps the entries of its own
+    cells (the voxels of other processors' cells map to -1), normalised by
+    the whole sphere; gather gives this processor's part of the mean, which
+    the caller sums over the processors holding a copy of the bead
+    (magDEMCloud::sumOverCopies). The voxel entries hold the same weights on
     the grid of the whole mesh, the cells of all processors alike (the
     self-induced velocity, selfInducedVelocity.H).
 
@@ -39,7 +42,6 @@ SourceFiles
 #include "labelList.H"
 #include "scalarField.H"
 #include "vectorField.H"
-#include "Pstream.H"
 
 #include "magDEM/analysis/VoxelGrid.hpp"
 #include "magDEM/core/Particles.hpp"
@@ -84,7 +86,7 @@ public:
     label voxel(label k) const { return voxel_[k]; }
     scalar voxelWeight(label k) const { return voxelWeight_[k]; }
 
-    //- sum_c w_ic f_c for every particle, over the cells of all processors
+    //- sum_c w_ic f_c for every particle, over this processor's cells
     template<class Type>
     List<Type> gather(const UList<Type>& cellValues) const
     {
@@ -95,11 +97,6 @@ public:
             {
                 result[i] += weight_[k]*cellValues[cell_[k]];
             }
-        }
-        if (Pstream::parRun())
-        {
-            Pstream::listCombineGather(result, plusEqOp<Type>());
-            Pstream::listCombineScatter(result);
         }
         return result;
     }

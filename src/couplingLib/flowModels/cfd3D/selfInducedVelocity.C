@@ -236,11 +236,12 @@ Foam::scalar Foam::cfd3DCoupling::selfInducedVelocity::mobilityTimesDrag
 
 void Foam::cfd3DCoupling::selfInducedVelocity::correct
 (
-    const magDEM::Particles& particles, const particleCellWeights& weights,
-    const UList<vector>& slip, scalar viscosity, scalar liquidDensity, UList<scalar>& beta
+    const magDEM::Particles& particles, label owned, bool distributed,
+    const particleCellWeights& weights, const UList<vector>& slip,
+    scalar viscosity, scalar liquidDensity, UList<scalar>& beta
 )
 {
-    const label n = particles.size();
+    const label n = owned;
     List<scalar> loneDrag(n);
     std::vector<scalar> bedDragOfVoxel(grid_.size(), 0);
     for (label i = 0; i < n; ++i)
@@ -251,6 +252,14 @@ void Foam::cfd3DCoupling::selfInducedVelocity::correct
         {
             bedDragOfVoxel[weights.voxel(k)] += weights.voxelWeight(k)*bedDrag;
         }
+    }
+    if (distributed)
+    {
+        // every processor's beads in the screening of (D28)
+        List<scalar> total(bedDragOfVoxel.begin(), bedDragOfVoxel.end());
+        Pstream::listCombineGather(total, plusEqOp<scalar>());
+        Pstream::listCombineScatter(total);
+        bedDragOfVoxel.assign(total.begin(), total.end());
     }
 
     const scalar liquidMassOfCell = liquidDensity*grid_.cellVolume();

@@ -93,13 +93,16 @@ public:
     //  a, l = V^(1/3): the lattice constant of this mesh
     vector latticeConstant(scalar nu) const;
 
-    //- (D29) for every bead: beta_i against the sampled velocity, given the
-    //  law's beta_i and the slip u_i - v_i (its direction sets s)
+    //- (D29) for the first `owned` beads: beta_i against the sampled
+    //  velocity, given the law's beta_i and the slip u_i - v_i (its
+    //  direction sets s). The screening (D28) sums the owned beads' bed
+    //  drag of all processors when distributed (the ghosts' entries are
+    //  left to the caller)
     void correct
     (
-        const magDEM::Particles& particles, const particleCellWeights& weights,
-        const UList<vector>& slip, scalar viscosity, scalar liquidDensity,
-        UList<scalar>& beta
+        const magDEM::Particles& particles, label owned, bool distributed,
+        const particleCellWeights& weights, const UList<vector>& slip,
+        scalar viscosity, scalar liquidDensity, UList<scalar>& beta
     );
 
     label nUncorrected() const { return uncorrected_; }

@@ -30,7 +30,8 @@ bool readConsistentLoading(const Foam::dictionary& props)
     ) == "consistent";
 }
 
-// (C7) eps_k of every layer of the cloud's voxel grid
+// (C7) eps_k of every layer of the cloud's voxel grid, of the whole scene
+// (the beads the cake analysis gathered)
 std::vector<double> layerPorosityOf(const Foam::magDEMCloud& cloud)
 {
     const magDEM::VoxelGrid& grid = cloud.voxels().grid();
@@ -38,7 +39,7 @@ std::vector<double> layerPorosityOf(const Foam::magDEMCloud& cloud)
     {
         return magDEM::layerPorosity
         (
-            magDEM::porosityPerCell(cloud.simulation().particles(), grid), grid
+            magDEM::porosityPerCell(cloud.wholeParticles(), grid), grid
         );
     });
 }

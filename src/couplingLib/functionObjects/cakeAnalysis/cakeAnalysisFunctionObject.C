@@ -5,6 +5,7 @@
 #include "readVtkOutput.H"
 #include "dictionaryChecks.H"
 #include "magDEMAdapter.H"
+#include "particleExchange.H"
 #include "addToRunTimeSelectionTable.H"
 
 #include "magDEM/analysis/SphereBoxOverlap.hpp"
@@ -191,6 +192,11 @@ bool Foam::functionObjects::cakeAnalysis::execute()
         {
             return magDEM::readParticleState(state, scene_.solidDensity);
         });
+        if (Pstream::parRun())
+        {
+            // a decomposed case: every processor's beads (doc/theory/parallel.md)
+            written = allGatherParticles(written);
+        }
         liquidSpeed = writtenFiltrateVelocity(mesh_);
         filtrateVelocity = liquidSpeed;
         magnetisation = magDEMAdapter::guarded("evaluating the magnetisation law", [&]
@@ -199,7 +205,9 @@ bool Foam::functionObjects::cakeAnalysis::execute()
                 ->massMagnetisation(scene_.field.fluxDensity);
         });
     }
-    const magDEM::Particles& particles = cloud ? cloud->simulation().particles() : written;
+    // the whole scene on every processor (gathered at this cadence in a
+    // distributed run): the deposit and the agglomerates cross the slabs
+    const magDEM::Particles& particles = cloud ? cloud->wholeParticles() : written;
     const magDEM::VoxelGrid& grid = voxels_->grid();
 
     const std::vector<double> eps = magDEMAdapter::guarded("computing the porosity", [&]
