@@ -10,6 +10,9 @@
 #   measured);
 # - the filtration table (filtrate velocity, cake height, drag on the
 #   particles: the load they pass on) as the serial run's to 1e-12;
+# - the cake analysis (on the whole scene gathered at its cadence): the rows
+#   of its tables as the serial run's, and the porosity field (each
+#   processor its cells) reconstructed as the serial one;
 # - one VTK series of the whole scene, in the case folder;
 # - a restart from the decomposed case at T/2 equals the uninterrupted
 #   decomposed run to the last bit (states and table rows);
@@ -46,11 +49,24 @@ for n in 2 3 4; do
         "$("$VTP_ARRAYS" "np$n/VTK/particles_2.vtp" id | sort -n)" = \
         "$(grep -v '^#' "np$n/merged.dat" | cut -d' ' -f1)"
     check "np $n: tables only in the case folder" test ! -e "np$n/processor0/postProcessing"
+    for t in cake porosityProfile depositProfile agglomerateSizes; do
+        check "np $n: the rows of $t.dat as the serial run's" \
+            diff <(grep -v '^#' serial/postProcessing/cake/0/$t.dat) \
+                 <(grep -v '^#' "np$n/postProcessing/cake/0/$t.dat")
+    done
 done
 
+(cd np2 && reconstructPar -latestTime > log.reconstructPar 2>&1)
+check "reconstructed porosity as the serial run's" test \
+    "$(sed -n '/^internalField/,/^)/p' np2/$end/porosity)" = \
+    "$(sed -n '/^internalField/,/^)/p' serial/$end/porosity)"
+# after reconstructPar (which copies processor 0's uniform/)
 (cd np2 && reconstructParticles -latestTime > log.reconstructParticles 2>&1)
 check "reconstructParticles: the merged state of every processor's beads" \
     diff <(grep -v '^#' np2/$end/uniform/magDEM/particles.dat) <(grep -v '^#' np2/merged.dat)
+check "reconstructParticles: no engine state of processor 0 beside it" \
+    test ! -e np2/$end/uniform/magDEM/engineState.dat
+
 
 # restart of the decomposed case from T/2
 rm -rf restart
