@@ -142,11 +142,21 @@ Processors startProcessors(int& argc, char**& argv)
 #endif
 }
 
-std::unique_ptr<Simulation> makeSimulation(const SceneSettings& s, const Particles& all, const Processors& procs)
+DomainDecomposition slabsOf(const Domain& box, const Processors& procs)
 {
-    if (procs.count() == 1) return std::make_unique<Simulation>(s, all);
-    const DomainDecomposition slabs = DomainDecomposition::equalSlabs(s.domain, procs.count());
-    return std::make_unique<Simulation>(s, ownedBy(all, slabs, procs.comm->rank()), procs.comm, slabs);
+    return DomainDecomposition::equalSlabs(box, procs.count());
+}
+
+// This rank's beads of a scene (all of them on one processor).
+Particles ownedHere(const Particles& all, const Domain& box, const Processors& procs)
+{
+    return procs.count() == 1 ? all : ownedBy(all, slabsOf(box, procs), procs.comm->rank());
+}
+
+std::unique_ptr<Simulation> makeSimulation(const SceneSettings& s, Particles owned, const Processors& procs)
+{
+    if (procs.count() == 1) return std::make_unique<Simulation>(s, std::move(owned));
+    return std::make_unique<Simulation>(s, std::move(owned), procs.comm, slabsOf(s.domain, procs));
 }
 
 // Steps on every processor; the slowest one's wall time, and this rank's
@@ -212,7 +222,7 @@ int main(int argc, char** argv)
 
     if (parts.find('A') != std::string::npos)
         for (int rep = 1; rep <= reps; ++rep) {
-            auto sim = makeSimulation(scene(box), jitteredLattice(nx, seed), procs);
+            auto sim = makeSimulation(scene(box), ownedHere(jitteredLattice(nx, seed), box, procs), procs);
             double bytesPerStep = 0.0;
             bench::printResult("fall", n, ranks, steps, rep, timeEverywhere(*sim, steps, procs, bytesPerStep));
             if (rep == 1) {
@@ -244,6 +254,7 @@ int main(int argc, char** argv)
             return 1;
         }
         const long nBed = bed.particles.size();
+        bed.particles = ownedHere(bed.particles, bed.box, procs); // the rest is other ranks'
         for (int rep = 1; rep <= reps; ++rep) {
             auto sim = makeSimulation(scene(bed.box), bed.particles, procs);
             double bytesPerStep = 0.0;

@@ -373,7 +373,8 @@ void Simulation::addPairForces(bool withContact)
 {
     // The evaluators of the laws that are on, bound to this evaluation's moments.
     const PairScene scene{&moment_, settings_.field.direction, uniformPair_ != nullptr,
-                          uniformPair_ ? Dipole::pairPrefactor(moment_.front(), moment_.front()) : 0.0};
+                          uniformPair_ && !moment_.empty() // (a processor may hold no bead)
+                              ? Dipole::pairPrefactor(moment_.front(), moment_.front()) : 0.0};
     const auto evaluators = std::apply(
         [&](const auto&... law) { return std::make_tuple(law.evaluator(scene)...); }, pairLaws_);
     const auto on = pairLawsOn(settings_.pairLaws);

@@ -60,8 +60,9 @@ void Simulation::forEachParticleArray(IntegratorHistory& history, Visit&& visit)
     visit(moment_);
     visit(walls_.springs());
     visit(drag_.liquidVelocity);
-    if (drag_.active()) visit(drag_.coefficient);
-    if (drag_.rotationalActive()) visit(drag_.rotationalCoefficient);
+    // by the model, not by the arrays: a processor may start without beads
+    if (settings_.models.drag) visit(drag_.coefficient);
+    if (settings_.models.drag && settings_.rotation) visit(drag_.rotationalCoefficient);
     for (auto& array : history.arrays) visit(array);
 }
 

@@ -193,6 +193,26 @@ TEST(DistributedMigration, EveryBeadOwnedOnceThroughThousandsOfCrossings)
     }
 }
 
+// All beads start in the first quarter of the box (two of four processors
+// hold none) and the sweep carries them on: the empty processors take part
+// in every exchange, and the run still equals the serial one.
+TEST(DistributedMigration, ProcessorsWithoutBeadsTakePartUntilBeadsArrive)
+{
+    SceneSettings s = driftScene("exponentialVerlet", true);
+    const Particles inserted = driftBeads(s, 300, 0.2, 10e-6);
+    std::vector<Index> firstQuarter;
+    for (Index i = 0; i < inserted.size(); ++i)
+        if (inserted.position[i].x() < 0.25 * s.domain.hi.x()) firstQuarter.push_back(i);
+    Particles all = inserted;
+    all.permute(firstQuarter);
+    ASSERT_GT(all.size(), 50);
+    const RunResult serial = runSerial(s, all, 2000);
+    const RunResult run = runDistributed(s, all, 4, 2000);
+    ASSERT_EQ(run.beads.size(), serial.beads.size());
+    EXPECT_GT(run.migrations, 10);
+    EXPECT_LT(worstDistance(run.beads, serial.beads, s.domain), 1e-10 * 2e-6);
+}
+
 // No gravity, no drag, no medium: beads thrown at each other in a box
 // periodic in x and y. The pair forces across processor faces are computed
 // on both sides from mirrored inputs, so momentum is conserved to round-off.
