@@ -7,10 +7,12 @@
 #   hydraulic tortuosity equal the serial ones to 1e-8, the exchange
 #   balances hold (the drag the particles feel is the source the liquid
 #   loses, summed over the processors);
-# - moving beads (the tutorial in a 120 um wide column, 5 coupling steps,
-#   inner pressure solves converged, relTol 0) on 2 and 3 processors: each id
-#   on one processor, positions within 1e-13 m of the serial run's (8e-16 m
-#   measured: round-off of the pair sums and of the split linear solves),
+# - moving beads (the tutorial in a 160 x 40 x 80 um column of 12 x 4 x 8
+#   cells, 743 beads, 5 coupling steps, inner pressure solves converged,
+#   relTol 0) on 2, 3 and 4 processors (slabs of 80, 53 and 40 um, at least
+#   two list radii of 16.5 um): each id on one processor, positions within
+#   1e-13 m of the serial run's (1.1e-15 m measured: round-off of the pair
+#   sums and of the split linear solves),
 #   the velocity and the drag on the particles as the serial run's to 1e-9
 #   (equal to the 10 digits of the table measured), the balances to 1e-12.
 . "$MAGFILTFOAM_DIR/tests/cases/cfd3DTestFunctions"
@@ -52,18 +54,18 @@ cp -r base beads
     setEntry system/controlDict writeInterval 5e-4
     setEntry system/fvSolution solvers/p/relTol 0
     setEntry system/blockMeshDict vertices \
-        "((0 0 0) (120 0 0) (120 40 0) (0 40 0) (0 0 120) (120 0 120) (120 40 120) (0 40 120))"
-    setEntry system/blockMeshDict blocks "(hex (0 1 2 3 4 5 6 7) (12 4 12) simpleGrading (1 1 1))"
+        "((0 0 0) (160 0 0) (160 40 0) (0 40 0) (0 0 80) (160 0 80) (160 40 80) (0 40 80))"
+    setEntry system/blockMeshDict blocks "(hex (0 1 2 3 4 5 6 7) (12 4 8) simpleGrading (1 1 1))"
     blockMesh > log.blockMesh 2>&1
 )
 runSerial beads beads_serial
 end=$(cd beads_serial && foamListTimes -latestTime)
-for n in 2 3; do
+for n in 2 3 4; do
     runDecomposed beads "beads_np$n" "$n"
     check "beads np $n: each id on one processor" $states merge "beads_np$n" "$end" "beads_np$n/merged.dat"
     check "beads np $n: positions as the serial run's to 1e-13 m" \
         $states compare "beads_serial/$end/uniform/magDEM/particles.dat" "beads_np$n/merged.dat" \
-        120e-6 40e-6 1e-13
+        160e-6 40e-6 1e-13
     check "beads np $n: velocity and drag on the particles as the serial run's to 1e-9" \
         tablesAgree "beads_serial/$flow" "beads_np$n/$flow" 1e-9 2 13
     checkBalances "beads_np$n/$flow" 1e-12 1e-9

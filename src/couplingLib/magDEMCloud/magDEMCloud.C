@@ -46,6 +46,46 @@ void assign(const std::vector<magDEM::Vec3>& v, Foam::List<Foam::vector>& values
     }
 }
 
+
+// A parallel restart: the beads of all processors' states, each once (a
+// decomposed run's, each processor its own, or a serial state copied to
+// every processor). Each processor keeps its own file's beads when they are
+// all in its slab and no bead is in two files; otherwise the merged beads
+// are split by the slabs and historyLoss says why (beads migrate at list
+// builds only: one may lie beyond its slab at a write time)
+magDEM::Particles splitRestart
+(
+    const magDEM::Particles& read,
+    const magDEM::DomainDecomposition& slabs,
+    const magDEM::Domain& domain,
+    std::string& historyLoss
+)
+{
+    using namespace Foam;
+    magDEM::Particles whole = allGatherParticles(read);
+    const label readTotal = returnReduce(label(read.size()), sumOp<label>());
+    label strangers = 0;
+    for (magDEM::Index i = 0; i < read.size(); ++i)
+    {
+        strangers += slabs.ownerOf(domain.wrap(read.position[i]).x()) != Pstream::myProcNo();
+    }
+    reduce(strangers, sumOp<label>());
+    if (readTotal == whole.size() && strangers == 0)
+    {
+        return read;  // each processor its own beads, as written
+    }
+    historyLoss = readTotal != whole.size()
+      ? "the particle state of the start time is not the processors' own (a state"
+        " decomposed afresh, e.g. a serial one that decomposePar copied to every processor)"
+      : Foam::name(strangers) + " beads of the processors' states lie outside their"
+        " processor's slab (they would migrate at the next list build)";
+    for (magDEM::Vec3& x : whole.position)
+    {
+        x = domain.wrap(x);
+    }
+    return magDEM::ownedBy(whole, slabs, Pstream::myProcNo());
+}
+
 } // End anonymous namespace
 
 
@@ -132,32 +172,7 @@ magDEM::Particles Foam::magDEMCloud::startParticles
         // the same initial beads on every processor (the same seed)
         return magDEM::ownedBy(read, slabs_, Pstream::myProcNo());
     }
-    // the beads of all processors' states, each once: a decomposed run's
-    // (each processor its own) or a serial state copied to every processor
-    magDEM::Particles whole = allGatherParticles(read);
-    const label readTotal = returnReduce(label(read.size()), sumOp<label>());
-    // beads migrate at list builds: one may have left its slab since
-    label strangers = 0;
-    for (magDEM::Index i = 0; i < read.size(); ++i)
-    {
-        const scalar x = settings.domain.wrap(read.position[i]).x();
-        strangers += slabs_.ownerOf(x) != Pstream::myProcNo();
-    }
-    reduce(strangers, sumOp<label>());
-    if (readTotal == whole.size() && strangers == 0)
-    {
-        return read;  // each processor its own beads, as written
-    }
-    historyLoss = readTotal != whole.size()
-      ? "the particle state of the start time is not the processors' own (a state"
-        " decomposed afresh, e.g. a serial one that decomposePar copied to every processor)"
-      : Foam::name(strangers) + " beads of the processors' states lie outside their"
-        " processor's slab (they would migrate at the next list build)";
-    for (magDEM::Vec3& x : whole.position)
-    {
-        x = settings.domain.wrap(x);
-    }
-    return magDEM::ownedBy(whole, slabs_, Pstream::myProcNo());
+    return splitRestart(read, slabs_, settings.domain, historyLoss);
 }
 
 
