@@ -14,6 +14,8 @@
 #   of its tables as the serial run's, and the porosity field (each
 #   processor its cells) reconstructed as the serial one;
 # - one VTK series of the whole scene, in the case folder;
+# - reconstructParticles merges the processors' beads into one state, from
+#   which a serial run continues (without history, as its log says);
 # - a restart from the decomposed case at T/2 equals the uninterrupted
 #   decomposed run to the last bit (states and table rows);
 # - a split that is not slabs along x stops with an error naming
@@ -66,6 +68,24 @@ check "reconstructParticles: the merged state of every processor's beads" \
     diff <(grep -v '^#' np2/$end/uniform/magDEM/particles.dat) <(grep -v '^#' np2/merged.dat)
 check "reconstructParticles: no engine state of processor 0 beside it" \
     test ! -e np2/$end/uniform/magDEM/engineState.dat
+# a serial run continued from the reconstructed case: every bead, no history
+rm -rf continuedSerially
+mkdir continuedSerially
+cp -r np2/{constant,system,$end} continuedSerially/
+(
+    cd continuedSerially
+    setEntry system/controlDict startFrom latestTime
+    setEntry system/controlDict endTime 0.0005
+    setEntry system/controlDict writeInterval 0.0001
+    magFiltFoam > log.magFiltFoam 2>&1
+) || check "a serial run continues from the reconstructed case" false
+check "the serial continuation says it has no engine state" \
+    logHas continuedSerially/log.magFiltFoam 'engineState.dat" is missing.*reconstructParticles'
+# one coupling step later: the same beads, none moved farther than the
+# liquid carries it in a step (60 kPa / (eta R_m) = 0.06 m/s: 6 um)
+check "the serial continuation advances every bead" \
+    $states compare np2/merged.dat continuedSerially/0.0005/uniform/magDEM/particles.dat \
+    160e-6 40e-6 1e-5
 
 
 # restart of the decomposed case from T/2

@@ -126,7 +126,8 @@ void Foam::magDEMCloud::continueFrom
             << simulation_->stepCount() << ", t = " << simulation_->time() << " s)" << endl;
         return;
     }
-    Info<< "magDEM: " << engineState << " is missing (a state written by an older version):"
+    Info<< "magDEM: " << engineState << " is missing (a state written by an older version,"
+        << " or merged from a parallel run's processors by reconstructParticles):"
         << " the run continues from the particles without their contact history, integrator"
         << " history and step count; it is not the uninterrupted run" << endl;
     simulation_->setTime(mesh_.time().value()); // the DEM clock goes on
