@@ -243,11 +243,9 @@ Foam::magDEMCloud::magDEMCloud
 
     // the whole scene's count and mean diameter
     const label total = returnReduce(label(particles.size()), sumOp<label>());
-    const scalar diameterSum = returnReduce
-    (
-        particles.meanDiameter()*particles.size(), sumOp<scalar>()
-    );
-    const scalar meanDiameter = total > 0 ? diameterSum/total : 0;
+    const scalar meanDiameter = Pstream::parRun()
+      ? returnReduce(particles.meanDiameter()*particles.size(), sumOp<scalar>())/max(total, 1)
+      : particles.meanDiameter();
     settings.auditCakePressure = flow.cakePressure(total, meanDiameter);
     magDEMAdapter::guarded("building the scene", [&]
     {
