@@ -1,5 +1,7 @@
 #include "BenchSupport.hpp"
 
+#include <ctime>
+
 #include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -49,6 +51,13 @@ double timeSteps(Simulation& sim, long steps)
     const Stopwatch clock;
     for (long k = 0; k < steps; ++k) sim.step();
     return clock.seconds();
+}
+
+double processCpuSeconds()
+{
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
 void printResult(const std::string& part, long n, int threads, long steps, int rep, double seconds)

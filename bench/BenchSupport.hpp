@@ -51,6 +51,9 @@ private:
 // Run `steps` steps and return the wall time [s].
 double timeSteps(magDEM::Simulation& sim, long steps);
 
+// CPU time of the process so far [s] (every thread).
+double processCpuSeconds();
+
 // One RESULT row (see the file comment).
 void printResult(const std::string& part, long n, int threads, long steps, int rep,
                  double seconds);

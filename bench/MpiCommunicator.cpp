@@ -1,8 +1,27 @@
 #include "MpiCommunicator.hpp"
 
+#include "BenchSupport.hpp"
+
 #include <mpi.h>
 
 namespace bench {
+
+namespace {
+// Adds the wall and CPU time of its scope to the totals.
+class Clock {
+public:
+    Clock(double& wall, double& cpu) : wall_(wall), cpu_(cpu), start_(MPI_Wtime()), cpuStart_(processCpuSeconds()) {}
+    ~Clock()
+    {
+        wall_ += MPI_Wtime() - start_;
+        cpu_ += processCpuSeconds() - cpuStart_;
+    }
+
+private:
+    double &wall_, &cpu_;
+    double start_, cpuStart_;
+};
+} // namespace
 
 MpiCommunicator::MpiCommunicator(int& argc, char**& argv)
 {
@@ -15,6 +34,7 @@ MpiCommunicator::~MpiCommunicator() { MPI_Finalize(); }
 
 std::vector<double> MpiCommunicator::sendReceive(int to, const std::vector<double>& data, int from)
 {
+    const Clock clock(seconds_, cpuSeconds_);
     // The size first, then the values; MPI_PROC_NULL where there is no processor.
     const int dest = to < 0 ? MPI_PROC_NULL : to, source = from < 0 ? MPI_PROC_NULL : from;
     long long sending = static_cast<long long>(data.size()), receiving = 0;
@@ -24,15 +44,13 @@ std::vector<double> MpiCommunicator::sendReceive(int to, const std::vector<doubl
     MPI_Sendrecv(data.data(), static_cast<int>(data.size()), MPI_DOUBLE, dest, 1, received.data(),
                  static_cast<int>(received.size()), MPI_DOUBLE, source, 1, MPI_COMM_WORLD,
                  MPI_STATUS_IGNORE);
-    if (to >= 0) {
-        bytesSent_ += static_cast<std::int64_t>(data.size() * sizeof(double) + sizeof sending);
-        ++messagesSent_;
-    }
+    if (to >= 0) bytesSent_ += static_cast<std::int64_t>(data.size() * sizeof(double) + sizeof sending);
     return received;
 }
 
 double MpiCommunicator::sum(double value)
 {
+    const Clock clock(seconds_, cpuSeconds_);
     double total = 0.0;
     MPI_Allreduce(&value, &total, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
     return total;
@@ -40,6 +58,7 @@ double MpiCommunicator::sum(double value)
 
 double MpiCommunicator::max(double value)
 {
+    const Clock clock(seconds_, cpuSeconds_);
     double m = 0.0;
     MPI_Allreduce(&value, &m, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
     return m;
@@ -47,6 +66,7 @@ double MpiCommunicator::max(double value)
 
 double MpiCommunicator::min(double value)
 {
+    const Clock clock(seconds_, cpuSeconds_);
     double m = 0.0;
     MPI_Allreduce(&value, &m, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
     return m;
@@ -54,6 +74,7 @@ double MpiCommunicator::min(double value)
 
 std::int64_t MpiCommunicator::sum(std::int64_t value)
 {
+    const Clock clock(seconds_, cpuSeconds_);
     long long v = value, total = 0;
     MPI_Allreduce(&v, &total, 1, MPI_LONG_LONG, MPI_SUM, MPI_COMM_WORLD);
     return total;
@@ -61,6 +82,7 @@ std::int64_t MpiCommunicator::sum(std::int64_t value)
 
 std::vector<std::vector<double>> MpiCommunicator::gather(const std::vector<double>& data)
 {
+    const Clock clock(seconds_, cpuSeconds_);
     const int count = static_cast<int>(data.size());
     std::vector<int> counts(rank_ == 0 ? size_ : 0), offsets(rank_ == 0 ? size_ : 0);
     MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, MPI_COMM_WORLD);

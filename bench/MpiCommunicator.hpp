@@ -1,6 +1,7 @@
 // magDEM benchmarks: the processors of a distributed scene as MPI ranks
 // (mpirun -np N magDEMBenchSettle ...), without OpenFOAM. Counts the bytes
-// each rank sends, for the communication-volume model (doc/theory/parallel.md).
+// each rank sends, for the communication-volume model (doc/theory/parallel.md),
+// and the time it spends in the calls (sending and waiting for the others).
 #pragma once
 
 #include "magDEM/parallel/Communicator.hpp"
@@ -24,12 +25,14 @@ public:
     std::int64_t sum(std::int64_t value) override;
     std::vector<std::vector<double>> gather(const std::vector<double>& data) override;
 
-    std::int64_t bytesSent() const { return bytesSent_; }       // by sendReceive, so far
-    std::int64_t messagesSent() const { return messagesSent_; }
+    std::int64_t bytesSent() const { return bytesSent_; } // by sendReceive, so far
+    double secondsInside() const { return seconds_; }      // wall time in every call so far (waiting included)
+    double cpuSecondsInside() const { return cpuSeconds_; } // the CPU time of those calls (MPI polls while waiting)
 
 private:
     int rank_ = 0, size_ = 1;
-    std::int64_t bytesSent_ = 0, messagesSent_ = 0;
+    std::int64_t bytesSent_ = 0;
+    double seconds_ = 0.0, cpuSeconds_ = 0.0;
 };
 
 } // namespace bench

@@ -29,8 +29,12 @@
 //
 // Under mpirun -np P (a build with MPI), parts A and B run distributed over
 // P slabs along x (doc/theory/parallel.md): the RESULT row's "ranks" is P,
-// its time the slowest rank's; MEMORY rows give each rank's resident memory
-// and COMM rows the bytes a rank sends per step.
+// its time the slowest rank's; MEMORY rows give each rank's resident memory,
+// owned beads and ghosts, the bytes it sends per step, its loop time, the
+// part of it spent in the communicator (sending and waiting) and the CPU
+// time of its own work (outside the communicator; on one processor, the
+// loop's CPU time): on a loaded machine the wall time of a rank includes
+// the waits for the others, its work does not.
 #include "BenchSupport.hpp"
 #ifdef MAGDEM_BENCH_MPI
 #include "MpiCommunicator.hpp"
@@ -127,6 +131,8 @@ double kineticEnergy(const Particles& p)
 struct Processors {
     std::shared_ptr<Communicator> comm;
     std::function<std::int64_t()> bytesSent; // by this rank so far
+    std::function<double()> secondsInside;   // in the communicator so far
+    std::function<double()> cpuSecondsInside; // their CPU time
     bool master() const { return comm->rank() == 0; }
     int count() const { return comm->size(); }
 };
@@ -135,10 +141,12 @@ Processors startProcessors(int& argc, char**& argv)
 {
 #ifdef MAGDEM_BENCH_MPI
     auto mpi = std::make_shared<bench::MpiCommunicator>(argc, argv);
-    return {mpi, [mpi] { return mpi->bytesSent(); }};
+    return {mpi, [mpi] { return mpi->bytesSent(); }, [mpi] { return mpi->secondsInside(); },
+            [mpi] { return mpi->cpuSecondsInside(); }};
 #else
     (void)argc, (void)argv;
-    return {std::make_shared<SerialCommunicator>(), [] { return std::int64_t(0); }};
+    return {std::make_shared<SerialCommunicator>(), [] { return std::int64_t(0); }, [] { return 0.0; },
+            [] { return 0.0; }};
 #endif
 }
 
@@ -159,28 +167,41 @@ std::unique_ptr<Simulation> makeSimulation(const SceneSettings& s, Particles own
     return std::make_unique<Simulation>(s, std::move(owned), procs.comm, slabsOf(s.domain, procs));
 }
 
-// Steps on every processor; the slowest one's wall time, and this rank's
-// bytes sent per step.
-double timeEverywhere(Simulation& sim, long steps, const Processors& procs, double& bytesPerStep)
+// What a rank did in the timed steps besides stepping.
+struct Traffic {
+    double bytesPerStep = 0.0; // sent
+    double inside = 0.0;       // seconds in the communicator (sending and waiting)
+    double loop = 0.0;         // this rank's seconds
+    double work = 0.0;         // its CPU seconds outside the communicator
+};
+
+// Steps on every processor; the slowest one's wall time.
+double timeEverywhere(Simulation& sim, long steps, const Processors& procs, Traffic& traffic)
 {
     procs.comm->sum(0.0); // start together
-    const std::int64_t before = procs.bytesSent();
-    const double seconds = bench::timeSteps(sim, steps);
-    bytesPerStep = double(procs.bytesSent() - before) / double(steps);
-    return procs.comm->max(seconds);
+    const std::int64_t bytes = procs.bytesSent();
+    const double inside = procs.secondsInside(), cpuInside = procs.cpuSecondsInside();
+    const double cpu = bench::processCpuSeconds();
+    traffic.loop = bench::timeSteps(sim, steps);
+    traffic.bytesPerStep = double(procs.bytesSent() - bytes) / double(steps);
+    traffic.inside = procs.secondsInside() - inside;
+    traffic.work = (bench::processCpuSeconds() - cpu) - (procs.cpuSecondsInside() - cpuInside);
+    return procs.comm->max(traffic.loop);
 }
 
 void printMemoryAndTraffic(const std::string& part, long n, const Simulation& sim, const Processors& procs,
-                           double bytesPerStep)
+                           const Traffic& traffic)
 {
     bench::releaseFreeMemory();
     const double mb = double(bench::residentBytes()) / 1048576.0;
-    const auto memory = procs.comm->gather({mb, double(sim.ownedCount()), double(sim.particles().size()), bytesPerStep});
-    for (std::size_t r = 0; r < memory.size(); ++r)
+    const auto rows = procs.comm->gather({mb, double(sim.ownedCount()), double(sim.particles().size()),
+                                          traffic.bytesPerStep, traffic.loop, traffic.inside, traffic.work});
+    for (std::size_t r = 0; r < rows.size(); ++r) {
+        const auto& m = rows[r];
         std::printf("MEMORY\t%s\t%ld\tprocessors=%d\trank=%zu\tresident_MB=%.1f\towned=%.0f\tghosts=%.0f"
-                    "\tsent_bytes_per_step=%.0f\n",
-                    part.c_str(), n, procs.count(), r, memory[r][0], memory[r][1], memory[r][2] - memory[r][1],
-                    memory[r][3]);
+                    "\tsent_bytes_per_step=%.0f\tloop_s=%.4g\tcommunicator_s=%.4g\twork_cpu_s=%.4g\n",
+                    part.c_str(), n, procs.count(), r, m[0], m[1], m[2] - m[1], m[3], m[4], m[5], m[6]);
+    }
     std::fflush(stdout);
 }
 
@@ -223,11 +244,11 @@ int main(int argc, char** argv)
     if (parts.find('A') != std::string::npos)
         for (int rep = 1; rep <= reps; ++rep) {
             auto sim = makeSimulation(scene(box), ownedHere(jitteredLattice(nx, seed), box, procs), procs);
-            double bytesPerStep = 0.0;
-            bench::printResult("fall", n, ranks, steps, rep, timeEverywhere(*sim, steps, procs, bytesPerStep));
+            Traffic traffic;
+            bench::printResult("fall", n, ranks, steps, rep, timeEverywhere(*sim, steps, procs, traffic));
             if (rep == 1) {
                 bench::printListStatistics("fall", *sim);
-                printMemoryAndTraffic("fall", n, *sim, procs, bytesPerStep);
+                printMemoryAndTraffic("fall", n, *sim, procs, traffic);
             }
         }
 
@@ -257,12 +278,12 @@ int main(int argc, char** argv)
         bed.particles = ownedHere(bed.particles, bed.box, procs); // the rest is other ranks'
         for (int rep = 1; rep <= reps; ++rep) {
             auto sim = makeSimulation(scene(bed.box), bed.particles, procs);
-            double bytesPerStep = 0.0;
+            Traffic traffic;
             bench::printResult("dense", nBed, ranks, denseSteps, rep,
-                               timeEverywhere(*sim, denseSteps, procs, bytesPerStep));
+                               timeEverywhere(*sim, denseSteps, procs, traffic));
             if (rep == 1) {
                 bench::printListStatistics("dense", *sim);
-                printMemoryAndTraffic("dense", nBed, *sim, procs, bytesPerStep);
+                printMemoryAndTraffic("dense", nBed, *sim, procs, traffic);
             }
         }
     }

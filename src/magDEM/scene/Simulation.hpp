@@ -150,8 +150,7 @@ private:
     void migrate();          // owned beads outside the slab to their new owners
     void exchangeGhosts();   // the ghosts of the owned beads at their positions
     void updateGhosts();     // the ghosts' positions, velocities and spins from their owners
-    // positions: shifted through a periodic face
-    template <class T> void copyToGhostsOf(std::vector<T>& values, bool positions = false) const;
+    template <class T> void copyToGhostsOf(std::vector<T>& values) const;
     template <class T> void addGhostsToOwnersOf(std::vector<T>& values) const;
     // overdampedImplicit (OverdampedStep.cpp): one accepted step of at most
     // `longest`; returns its length.

@@ -229,18 +229,13 @@ void Simulation::exchangeGhosts()
 }
 
 template <class T>
-void Simulation::copyToGhostsOf(std::vector<T>& values, bool positions) const
+void Simulation::copyToGhostsOf(std::vector<T>& values) const
 {
     if (!distributed()) return;
     const auto& sides = halo_->side;
     const auto message = [&](const Halo::Side& s) {
         std::vector<double> b;
-        for (Index i : s.sent) {
-            if constexpr (std::is_same_v<T, Vec3>)
-                put(b, positions ? Vec3(values[i] + Vec3(s.shift, 0.0, 0.0)) : values[i]);
-            else
-                put(b, values[i]);
-        }
+        for (Index i : s.sent) put(b, values[i]);
         return b;
     };
     std::array<std::vector<double>, 2> arrived;
@@ -285,10 +280,31 @@ void Simulation::addGhostsToOwners(std::vector<Vec3>& values) const { addGhostsT
 
 void Simulation::updateGhosts()
 {
-    // The ghosts' positions carry the shift through a periodic face.
-    copyToGhostsOf(particles_.position, true);
-    copyToGhostsOf(particles_.velocity);
-    if (settings_.rotation) copyToGhostsOf(particles_.angularVelocity);
+    // One message per side: position (shifted through a periodic face),
+    // velocity and, with rotation, spin of every ghost the neighbour holds.
+    const bool spin = settings_.rotation;
+    auto& sides = halo_->side;
+    const auto message = [&](const Halo::Side& s) {
+        std::vector<double> b;
+        b.reserve(s.sent.size() * (spin ? 9 : 6));
+        for (Index i : s.sent) {
+            put(b, Vec3(particles_.position[i] + Vec3(s.shift, 0.0, 0.0)));
+            put(b, particles_.velocity[i]);
+            if (spin) put(b, particles_.angularVelocity[i]);
+        }
+        return b;
+    };
+    std::array<std::vector<double>, 2> arrived;
+    arrived[right] = communicator_->sendReceive(sides[left].rank, message(sides[left]), sides[right].rank);
+    arrived[left] = communicator_->sendReceive(sides[right].rank, message(sides[right]), sides[left].rank);
+    for (int s : {right, left}) {
+        const double* b = arrived[s].data();
+        for (Index k = sides[s].firstGhost; k < sides[s].firstGhost + sides[s].ghosts; ++k) {
+            get(b, particles_.position[k]);
+            get(b, particles_.velocity[k]);
+            if (spin) get(b, particles_.angularVelocity[k]);
+        }
+    }
 }
 
 void Simulation::checkStabilityEverywhere() const
