@@ -35,16 +35,21 @@ MpiCommunicator::~MpiCommunicator() { MPI_Finalize(); }
 std::vector<double> MpiCommunicator::sendReceive(int to, const std::vector<double>& data, int from)
 {
     const Clock clock(seconds_, cpuSeconds_);
-    // The size first, then the values; MPI_PROC_NULL where there is no processor.
-    const int dest = to < 0 ? MPI_PROC_NULL : to, source = from < 0 ? MPI_PROC_NULL : from;
-    long long sending = static_cast<long long>(data.size()), receiving = 0;
-    MPI_Sendrecv(&sending, 1, MPI_LONG_LONG, dest, 0, &receiving, 1, MPI_LONG_LONG, source, 0,
-                 MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-    std::vector<double> received(static_cast<std::size_t>(from < 0 ? 0 : receiving));
-    MPI_Sendrecv(data.data(), static_cast<int>(data.size()), MPI_DOUBLE, dest, 1, received.data(),
-                 static_cast<int>(received.size()), MPI_DOUBLE, source, 1, MPI_COMM_WORLD,
-                 MPI_STATUS_IGNORE);
-    if (to >= 0) bytesSent_ += static_cast<std::int64_t>(data.size() * sizeof(double) + sizeof sending);
+    // One message each way; the receiver learns its length from the probe.
+    MPI_Request sent = MPI_REQUEST_NULL;
+    if (to >= 0)
+        MPI_Isend(data.data(), static_cast<int>(data.size()), MPI_DOUBLE, to, 0, MPI_COMM_WORLD, &sent);
+    std::vector<double> received;
+    if (from >= 0) {
+        MPI_Status status;
+        MPI_Probe(from, 0, MPI_COMM_WORLD, &status);
+        int count = 0;
+        MPI_Get_count(&status, MPI_DOUBLE, &count);
+        received.resize(static_cast<std::size_t>(count));
+        MPI_Recv(received.data(), count, MPI_DOUBLE, from, 0, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    }
+    MPI_Wait(&sent, MPI_STATUS_IGNORE);
+    if (to >= 0) bytesSent_ += static_cast<std::int64_t>(data.size() * sizeof(double));
     return received;
 }
 
