@@ -12,7 +12,7 @@ void require(bool ok, const std::string& message)
 }
 } // namespace
 
-Contact::Contact(const Params& params) : p_(params)
+Contact::Contact(const Params& params) : p_(params), rolling_(params.rollingResistance)
 {
     require(p_.muStatic >= 0.0 && p_.muDynamic >= 0.0, "muStatic and muDynamic must be >= 0");
     require(p_.muDynamic <= p_.muStatic, "muDynamic must not exceed muStatic");

@@ -55,6 +55,7 @@
 #pragma once
 
 #include "magDEM/core/Types.hpp"
+#include "magDEM/forces/RollingResistance.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -80,6 +81,8 @@ struct Contact {
         // friction, both modes (S11); muStatic = muDynamic = 0: frictionless
         double muStatic = 0.075;
         double muDynamic = 0.025;
+        // rolling resistance, with rotation only (doc/models/rollingResistance.md); off
+        RollingResistance::Params rollingResistance;
     };
 
     // Coefficients of one pair (or one particle and a wall). Constant in
@@ -99,6 +102,7 @@ struct Contact {
     const Params& params() const { return p_; }
     double dampingCoefficient() const { return cn_; } // c_n in use (mode youngsModulus: from e)
     bool frictionless() const { return frictionless_; }
+    const RollingResistance& rollingResistance() const { return rolling_; }
 
     // c_n of (S9) equal to LIGGGHTS's hertz damping for restitution e in (0, 1].
     static double dampingCoefficientFromRestitution(double e);
@@ -325,6 +329,7 @@ private:
     double gStar_ = 0.0; // G*, Pa (youngsModulus)
     bool hertzTangential_ = false;
     bool frictionless_ = false;
+    RollingResistance rolling_;
 };
 
 } // namespace magDEM

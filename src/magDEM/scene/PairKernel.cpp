@@ -101,14 +101,29 @@ void runStages(const std::vector<PairStage>& stages, PairBlock& b)
     }
 }
 
+// The rolling resistance torque (doc/models/rollingResistance.md, RR3) on i
+// of a contact of i and j, added to both beads (-M_r on j).
+void addRollingTorque(const Particles& p, Vec3* const torque, const RollingResistance& rolling,
+                      Index i, Index j, double ai, double aj, const Vec3& normal, double normalForce,
+                      double dt)
+{
+    const double inertia = RollingResistance::pairInertia(sphereMomentOfInertia(p.mass[i], p.diameter[i]),
+                                                          sphereMomentOfInertia(p.mass[j], p.diameter[j]));
+    const Vec3 moment = rolling.torque(normal, p.angularVelocity[i] - p.angularVelocity[j], normalForce,
+                                       RollingResistance::pairRadius(ai, aj), inertia, dt);
+    torque[i] += moment;
+    torque[j] -= moment;
+}
+
 // The final stage: the laws' force of each kept pair, plus its contact force
-// (Cont; with Rot its torques), applied to both beads. Returns the largest
-// overlap / allowed overlap.
-template <bool AcrossGaps, bool Cont, bool Rot>
+// (Cont; with Rot its torques, with Roll the rolling resistance), applied to
+// both beads. Returns the largest overlap / allowed overlap.
+template <bool AcrossGaps, bool Cont, bool Rot, bool Roll = false>
 double applyPairForces(const Particles& p, Vec3* const force, [[maybe_unused]] Vec3* const torque,
                        NeighbourList& list, const PairLoop& loop, const PairBlock& b, double dt)
 {
     static_assert(Cont || !Rot, "rotation acts through the contact");
+    static_assert(Rot || !Roll, "rolling resistance acts with rotation");
     const Index* const neighbours = list.neighbours().data();
     Vec3* const history = list.history().data();
     const Vec3* const v = p.velocity.data();
@@ -152,6 +167,9 @@ double applyPairForces(const Particles& p, Vec3* const force, [[maybe_unused]] V
                         const Vec3 torqueI = leverI * moment;
                         torque[i] += torqueI;
                         torque[j] += uniform ? torqueI : Vec3(leverJ * moment);
+                        if constexpr (Roll)
+                            addRollingTorque(p, torque, loop.contact->rollingResistance(), i, j, ai, aj,
+                                             normal, parts.normal.norm(), dt);
                         return parts.normal + parts.tangential;
                     } else {
                         return loop.contact->force(coefficients, normal, overlap, v[i] - v[j], history[k], dt);
@@ -198,6 +216,8 @@ FinalStage finalStageFor(const PairLoop& loop)
 {
     const bool gaps = loop.acrossGaps(), contact = loop.contact != nullptr;
     const bool rotation = contact && loop.rotation;
+    const bool rolling = rotation && loop.contact->rollingResistance().on();
+    if (rolling) return gaps ? &applyPairForces<true, true, true, true> : &applyPairForces<false, true, true, true>;
     if (!gaps) return rotation ? &applyPairForces<false, true, true> : &applyPairForces<false, true, false>;
     if (!contact) return &applyPairForces<true, false, false>;
     return rotation ? &applyPairForces<true, true, true> : &applyPairForces<true, true, false>;

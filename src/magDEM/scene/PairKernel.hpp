@@ -25,7 +25,9 @@
 // computed per contact.
 //
 // Rotation: the contact velocity includes the spin of both spheres and the
-// tangential force adds its torque to both (doc/models/rotation.md, R1-R3).
+// tangential force adds its torque to both (doc/models/rotation.md, R1-R3),
+// and the contact's rolling resistance, if on, its couple
+// (doc/models/rollingResistance.md, RR3).
 #pragma once
 
 #include "magDEM/core/Domain.hpp"

@@ -38,6 +38,9 @@ SceneSettings resolvedSettings(const SceneSettings& settings, const Particles& p
         throw std::invalid_argument("magDEM: rotation is not integrated by integrator '"
                                     + settings.integration.integrator
                                     + "'; use integrator exponentialVerlet, or rotation off");
+    if (settings.contact.rollingResistance.model != RollingResistance::Model::none && !settings.rotation)
+        throw std::invalid_argument("magDEM: rolling resistance acts on the spins, but rotation is off;"
+                                    " switch rotation on, or the rolling resistance off");
     if (isOverdamped(settings.integration.integrator) && !settings.models.drag)
         throw std::invalid_argument(std::string("magDEM: integrator ") + overdampedImplicit
                                     + " moves beads by their drag, but the drag model is off;"

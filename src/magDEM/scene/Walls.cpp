@@ -40,6 +40,7 @@ Vec3 Walls::forceOn(const Particles& p, Index i, const Domain& box, const Unifor
                 const Contact::Parts parts = medium_.forceParts(c, Vec3::UnitZ(), overlap, vContact,
                                                                 filterSpring, dt, !noSlip);
                 torque += lever * parts.tangential.cross(Vec3::UnitZ());
+                torque += mediumRollingTorque(p, i, parts.normal.norm(), dt);
                 f += parts.normal + parts.tangential;
             } else {
                 f += medium_.wallForce(c, Vec3::UnitZ(), overlap, v, filterSpring, dt, noSlip);
@@ -58,6 +59,15 @@ Vec3 Walls::forceOn(const Particles& p, Index i, const Domain& box, const Unifor
         }
     }
     return f;
+}
+
+Vec3 Walls::mediumRollingTorque(const Particles& p, Index i, double normalForce, double dt) const
+{
+    const RollingResistance& rolling = medium_.rollingResistance();
+    if (!rolling.on()) return Vec3::Zero();
+    // The medium at rest with infinite inertia: R_r = a, I_r = I (rollingResistance.md, RR2, RR3).
+    return rolling.torque(Vec3::UnitZ(), p.angularVelocity[i], normalForce, 0.5 * p.diameter[i],
+                          sphereMomentOfInertia(p.mass[i], p.diameter[i]), dt);
 }
 
 double Walls::addForces(Particles& p, const Domain& box, const NeighbourList& list,

@@ -46,6 +46,8 @@ public:
     void forgetCandidates() { candidatesBuild_ = -1; }
 
 private:
+    // The medium's rolling resistance torque on bead i (zero when off).
+    Vec3 mediumRollingTorque(const Particles& p, Index i, double normalForce, double dt) const;
     void collectCandidates(const Particles& p, const Domain& box, const NeighbourList& list);
 
     WallSettings walls_;
