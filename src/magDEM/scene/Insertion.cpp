@@ -69,33 +69,46 @@ private:
 
 } // namespace
 
+SizeDistribution sizeDistributionOf(const InsertionSettings& s)
+{
+    SizeDistributionSettings sizes = s.distribution;
+    if (sizes.type == SizeDistributionSettings::Type::uniform) {
+        sizes.diameter = s.diameter;
+        sizes.spread = s.diameterSpread;
+    }
+    return SizeDistribution(sizes);
+}
+
 Particles insertRandom(const Domain& domain, const InsertionSettings& s)
 {
-    if (s.diameter <= 0.0) throw std::invalid_argument("insertion: diameter must be > 0");
-    if (s.diameterSpread < 0.0 || s.diameterSpread >= 1.0)
-        throw std::invalid_argument("insertion: diameterSpread must be in [0, 1)");
+    const SizeDistribution sizes = sizeDistributionOf(s);
     const double zMin = s.zMax > s.zMin ? s.zMin : domain.lo.z();
     const double zMax = s.zMax > s.zMin ? s.zMax : domain.hi.z();
     const Vec3 L = domain.length();
     const double regionVolume = L.x() * L.y() * (zMax - zMin);
-    const long count = s.count > 0 ? s.count
-                                   : std::lround(s.solidFraction * regionVolume / sphereVolume(s.diameter));
+    const long count = s.count > 0 ? s.count : std::lround(s.solidFraction * regionVolume / sizes.meanVolume());
     if (count <= 0) throw std::invalid_argument("insertion: the target gives no particle");
+    if (!(sizes.largest() < zMax - zMin)) {
+        std::ostringstream msg;
+        msg << "insertion: the largest diameter of the distribution, " << sizes.largest()
+            << " m, does not fit into the insertion region's height " << zMax - zMin << " m";
+        throw std::invalid_argument(msg.str());
+    }
 
-    const double dMax = s.diameter * (1.0 + s.diameterSpread);
-    InsertionGrid grid(domain, dMax);
+    InsertionGrid grid(domain, sizes.largest());
     Random random(s.seed);
     Particles p;
     p.reserve(static_cast<Index>(count));
+    double placedVolume = 0.0;
     for (long n = 0; n < count; ++n) {
-        const double d = s.diameter * (1.0 + s.diameterSpread * (2.0 * random.uniform() - 1.0));
+        const double d = sizes.diameter(random.uniform());
         const double a = 0.5 * d;
         long attempt = 0;
         for (;; ++attempt) {
             if (attempt >= s.maxAttemptsPerParticle) {
                 std::ostringstream msg;
                 msg << "insertion: placed " << n << " of " << count << " particles (solid fraction "
-                    << n * sphereVolume(s.diameter) / regionVolume
+                    << placedVolume / regionVolume
                     << "); the target is too dense for random insertion (limit about 0.38)";
                 throw std::runtime_error(msg.str());
             }
@@ -103,6 +116,7 @@ Particles insertRandom(const Domain& domain, const InsertionSettings& s)
                          random.uniform(zMin + a, zMax - a));
             if (grid.overlaps(x, d, p)) continue;
             grid.insert(x, p.add(x, d, s.solidDensity));
+            placedVolume += sphereVolume(d);
             break;
         }
     }

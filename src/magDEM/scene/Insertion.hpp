@@ -3,13 +3,16 @@
 // Random sequential insertion: candidate centres drawn uniformly in the
 // region (at least one radius from the walls in z, periodic in x and y) are
 // accepted when they overlap no particle inserted before, until the target
-// count is reached. A grid of cells of the largest diameter makes each
+// count is reached. Each particle's diameter is drawn from the size
+// distribution (SizeDistribution.hpp) before its centre, from the same
+// random stream. A grid of cells of the largest diameter makes each
 // overlap test local. Same seed, same configuration.
 #pragma once
 
 #include "magDEM/core/Domain.hpp"
 #include "magDEM/core/Particles.hpp"
 #include "magDEM/scene/SceneSettings.hpp"
+#include "magDEM/scene/SizeDistribution.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -19,10 +22,14 @@
 namespace magDEM {
 
 struct InsertionSettings {
-    double diameter = 5e-6;            // mean diameter [m]
+    double diameter = 5e-6;            // mean diameter [m] (uniform distribution)
     double diameterSpread = 0.0;       // relative half-width of a uniform size distribution
+    // The size distribution: type uniform (the default) takes diameter and
+    // diameterSpread, the others their own parameters.
+    SizeDistributionSettings distribution;
     double solidDensity = 1400.0;      // [kg/m^3]
-    double solidFraction = 0.095;      // target c_v of the region (used when count == 0)
+    double solidFraction = 0.095;      // target c_v of the region (used when count == 0),
+                                       // with the distribution's mean bead volume (P5)
     long count = 0;                    // number of particles (overrides solidFraction)
     double zMin = 0.0, zMax = 0.0;     // region in z; zMax <= zMin: the whole domain
     std::uint64_t seed = 1;
@@ -32,6 +39,9 @@ struct InsertionSettings {
 // Throws std::runtime_error when the target cannot be reached (too dense for
 // random sequential insertion, whose jamming limit is about 0.38).
 Particles insertRandom(const Domain& domain, const InsertionSettings& settings);
+
+// The size distribution of the settings (uniform: diameter and diameterSpread).
+SizeDistribution sizeDistributionOf(const InsertionSettings& settings);
 
 // Reads "x y z d" per line (m), '#' comments allowed; densities from rho.
 // Every row that is not blank or a comment holds exactly four finite

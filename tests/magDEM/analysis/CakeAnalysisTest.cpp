@@ -289,3 +289,37 @@ TEST(RuthKozenyCarman, SauterDiameterOfTheCakeParticles)
     EXPECT_EQ(n, 2);
     EXPECT_EQ(sauterMeanDiameter(p, 20e-6, 30e-6), 0.0);
 }
+
+TEST(RuthKozenyCarman, BidisperseLatticeCake)
+{
+    // A square-lattice arrangement of two sizes, spacing s = 6 um: beads of
+    // d_L = 5 um at the sites ((i + 1/2) s, (j + 1/2) s, (k + 1/2) s) and of
+    // d_S = 3 um in the middle of each square of a layer, ((i + 1) s,
+    // (j + 1) s, (k + 1/2) s) (centre distance s/sqrt 2 = 4.24 um > (d_L +
+    // d_S)/2 = 4 um: no overlap). Per lattice cell s^3 one bead of each size:
+    // eps = 1 - pi/6 (d_L^3 + d_S^3)/s^3 exactly in cells of s x s x 2 s (the
+    // small beads on the cells' corners are split among them, periodic in x
+    // and y); d_32 = (d_L^3 + d_S^3)/(d_L^2 + d_S^2) = 152/34 um; 3 cake layers.
+    const double dL = 5e-6, dS = 3e-6, s = 6e-6;
+    Domain box;
+    box.lo = Vec3::Zero();
+    box.hi = Vec3(6 * s, 4 * s, 16 * s);
+    const VoxelGrid grid = VoxelGrid::covering(box, {{6, 4, 8}});
+    Particles p;
+    for (int k = 0; k < 6; ++k)
+        for (int j = 0; j < 4; ++j)
+            for (int i = 0; i < 6; ++i) {
+                p.add(Vec3((i + 0.5) * s, (j + 0.5) * s, (k + 0.5) * s), dL, 1400.0);
+                p.add(Vec3((i + 1.0) * s, (j + 1.0) * s, (k + 0.5) * s), dS, 1400.0);
+            }
+    const CakeProperties cake = analyseCake(p, grid);
+
+    const double eps = 1.0 - pi / 6.0 * (dL * dL * dL + dS * dS * dS) / (s * s * s);
+    const double d32 = (dL * dL * dL + dS * dS * dS) / (dL * dL + dS * dS);
+    const double rc = 36.0 * 2.5 * (1.0 - eps) * (1.0 - eps) / (d32 * d32 * eps * eps * eps);
+    EXPECT_EQ(cake.geometry.layers, 3);
+    EXPECT_NEAR(cake.geometry.porosity, eps, 1e-12);
+    EXPECT_EQ(cake.particles, p.size());
+    EXPECT_NEAR(cake.sauterDiameter, d32, 1e-12 * d32);
+    EXPECT_NEAR(cake.specificResistance, rc, 1e-10 * rc);
+}
