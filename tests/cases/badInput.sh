@@ -33,6 +33,19 @@ check "rotation with overdampedImplicit names both entries" logHas log.rotationO
     "Entry 'rotation' of dictionary .*contactProps is on, but entry 'integrator' of .*integration is overdampedImplicit"
 
 cp props.orig $props
+setEntry $props contactProps/rollingResistance "{ model constantTorque; coefficient 0.1; }"
+expectFailure log.rollingNoRotation magFiltFoam
+check "rolling resistance without rotation names both entries" logHas log.rollingNoRotation \
+    "Entry 'model' of dictionary .*rollingResistance.? is constantTorque, but entry 'rotation' of .*contactProps.? is off"
+
+cp props.orig $props
+setEntry $props contactProps/rotation on
+setEntry $props contactProps/rollingResistance "{ model constantTorque; coefficient 2; }"
+expectFailure log.rollingRange magFiltFoam
+check "rolling resistance coefficient range error" logHas log.rollingRange \
+    "Entry 'coefficient' of dictionary .*rollingResistance.? is 2; expected a value in \[1e-06, 1\]"
+
+cp props.orig $props
 setEntry $props integration/integrator overdampedImplicit
 setEntry $props forceModels "(gravity contact)"
 expectFailure log.overdampedNoDrag magFiltFoam
@@ -116,6 +129,20 @@ setEntry $props contactProps/forceScale big
 expectFailure log.notANumber magFiltFoam
 check "a word for a number names the entry and the line" logHas log.notANumber \
     "expected scalar value, found on line [0-9]+: word 'big'"
+
+cp props.orig $props
+setEntry $props particles/diameterSpread 0.1
+setEntry $props particles/distribution "{ type lognormal; median 5e-6; geometricSd 1.3; }"
+expectFailure log.distributionAndSpread magFiltFoam
+check "a distribution beside diameterSpread names both" logHas log.distributionAndSpread \
+    "Entries 'distribution' and 'diameterSpread' of dictionary .*particles.? are both given"
+
+cp props.orig $props
+foamDictionary -entry particles/diameter -remove $props > /dev/null
+setEntry $props particles/distribution "{ type tabulated; table ((3e-6 0) (4e-6 0.6) (5e-6 0.5) (6e-6 1)); }"
+expectFailure log.distributionTable magFiltFoam
+check "a non-monotone size table names the point and the value" logHas log.distributionTable \
+    "entry 'table \(F of point 3\)' is 0.5; expected at least the previous point's 0.6"
 
 cp props.orig $props
 foamDictionary -entry particles/diameter -remove $props > /dev/null

@@ -11,6 +11,7 @@
 #include "magDEM/scene/Simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <thread>
 #include <type_traits>
 #include <vector>
@@ -169,6 +170,36 @@ void readPairLaws(const dictionary& parent, magDEM::SceneSettings& s)
     s.pairLaw<magDEM::DoubleLayer>().params.minimumGap = s.pairLaw<magDEM::VanDerWaals>().params.minimumGap;
 }
 
+// contactProps/rollingResistance { model constantTorque; coefficient mu_r; }
+// (doc/models/rollingResistance.md): absent, or model none, is off; on, it
+// needs rotation.
+void readRollingResistance(const dictionary& contact, magDEM::SceneSettings& s)
+{
+    if (!contact.found("rollingResistance")) return;
+    const dictionary r(optionalDict(contact, "rollingResistance"));
+    checkKnownEntries(r, {"model", "coefficient"});
+    if (!r.found("model"))
+    {
+        FatalIOErrorInFunction(r)
+            << "Dictionary " << r.name() << " has no entry 'model'; expected"
+            << " 'model constantTorque;' (with 'coefficient', in [0, 1]) or 'model none;'"
+            << exit(FatalIOError);
+    }
+    const word model = checkedWord(r, "model", {"none", "constantTorque"}, "none");
+    auto& rolling = s.contact.rollingResistance;
+    if (model == "none") return;
+    rolling.model = magDEM::RollingResistance::Model::constantTorque;
+    rolling.coefficient = checkedScalar(r, "coefficient", 1e-6, 1.0);
+    if (!s.rotation)
+    {
+        FatalIOErrorInFunction(r)
+            << "Entry 'model' of dictionary " << r.name() << " is " << model
+            << ", but entry 'rotation' of " << contact.name() << " is off: the rolling"
+            << " resistance acts on the spins; set 'rotation on;' or 'model none;'"
+            << exit(FatalIOError);
+    }
+}
+
 void readContact(const dictionary& parent, magDEM::SceneSettings& s)
 {
     const dictionary c(optionalDict(parent, "contactProps"));
@@ -199,6 +230,7 @@ void readContact(const dictionary& parent, magDEM::SceneSettings& s)
     k.muDynamic = checkedScalar(c, "muDynamic", 0.0, k.muStatic, k.muDynamic);
     // rotation of the spheres (doc/models/rotation.md); off as in the source
     s.rotation = c.getOrDefault<Switch>("rotation", false);
+    readRollingResistance(c, s);
 }
 
 void readNumerics(const dictionary& parent, magDEM::SceneSettings& s)
@@ -288,7 +320,8 @@ void checkEntries(const dictionary& dict)
             "contactProps",
             {
                 "stiffness", "forceScale", "allowedOverlapFraction", "dampingCoefficient",
-                "youngsModulus", "poissonRatio", "restitution", "muStatic", "muDynamic", "rotation"
+                "youngsModulus", "poissonRatio", "restitution", "muStatic", "muDynamic", "rotation",
+                "rollingResistance"
             }
         },
         {"neighbourSearch", {"cutoffDiameters", "skinDiameters"}},
@@ -298,7 +331,7 @@ void checkEntries(const dictionary& dict)
         {
             "particles",
             {
-                "insertion", "file", "frozen", "diameter", "diameterSpread", "count",
+                "insertion", "file", "frozen", "diameter", "diameterSpread", "distribution", "count",
                 "solidFraction", "seed", "zMin", "zMax"
             }
         }
@@ -367,6 +400,88 @@ magDEM::SceneSettings Foam::magDEMInput::readSceneSettings
 }
 
 
+namespace
+{
+
+// particles/distribution of type tabulated: the (d F) points of entry
+// 'table' or of the file of entry 'file' (relative to the case), one of them.
+std::vector<std::array<double, 2>> readTabulatedSizes(const dictionary& r)
+{
+    if (r.found("table") == r.found("file"))
+    {
+        FatalIOErrorInFunction(r)
+            << "Dictionary " << r.name() << " of type tabulated needs exactly one of the entries"
+            << " 'table' ((d F) ...) and 'file' (rows 'd F'); "
+            << (r.found("table") ? "both are given" : "neither is given") << exit(FatalIOError);
+    }
+    if (r.found("file"))
+    {
+        fileName path(r.get<fileName>("file"));
+        if (!path.isAbsolute() && path[0] != '<') path = fileName("<case>")/path;
+        path.expand();
+        return magDEMAdapter::guarded(r, "read the size table", [&] { return magDEM::readSizeTable(path); });
+    }
+    std::vector<std::array<double, 2>> table;
+    for (const auto& point : r.get<List<Tuple2<scalar, scalar>>>("table"))
+    {
+        table.push_back({{point.first(), point.second()}});
+    }
+    return table;
+}
+
+// particles/distribution { type lognormal|normal|tabulated; ... }
+// (doc/models/polydispersity.md), checked by magDEM::SizeDistribution.
+magDEM::SizeDistributionSettings readSizeDistribution(const dictionary& particles)
+{
+    using Type = magDEM::SizeDistributionSettings::Type;
+    const dictionary r(optionalDict(particles, "distribution"));
+    if (!r.found("type"))
+    {
+        FatalIOErrorInFunction(r)
+            << "Dictionary " << r.name() << " has no entry 'type'; expected lognormal, normal or tabulated"
+            << exit(FatalIOError);
+    }
+    const word type = checkedWord(r, "type", {"lognormal", "normal", "tabulated"}, "lognormal");
+    magDEM::SizeDistributionSettings d;
+    if (type == "lognormal")
+    {
+        checkKnownEntries(r, {"type", "median", "geometricSd", "truncation"});
+        d.type = Type::lognormal;
+        d.median = checkedScalar(r, "median", 1e-9, 1.0);
+        d.geometricSd = checkedScalar(r, "geometricSd", 1.0001, 10.0);
+    }
+    else if (type == "normal")
+    {
+        checkKnownEntries(r, {"type", "mean", "sd", "truncation"});
+        d.type = Type::normal;
+        d.mean = checkedScalar(r, "mean", 1e-9, 1.0);
+        d.sd = checkedScalar(r, "sd", 1e-12, 1.0);
+    }
+    else
+    {
+        checkKnownEntries(r, {"type", "table", "file"});
+        d.type = Type::tabulated;
+        d.table = readTabulatedSizes(r);
+    }
+    d.truncation = checkedScalar(r, "truncation", 0.5, 6.0, d.truncation);
+    // the remaining checks (mean - k sd > 0, the table monotone) name the entry
+    magDEMAdapter::guarded(r, "check the size distribution", [&] { return magDEM::SizeDistribution(d); });
+    return d;
+}
+
+// The uniform spread and a distribution exclude each other.
+void refuseBesideDistribution(const dictionary& particles, const word& key)
+{
+    if (!particles.found(key)) return;
+    FatalIOErrorInFunction(particles)
+        << "Entries 'distribution' and '" << key << "' of dictionary " << particles.name()
+        << " are both given; the distribution sets the sizes (doc/models/polydispersity.md):"
+        << " give one of them" << exit(FatalIOError);
+}
+
+} // End anonymous namespace
+
+
 magDEM::InsertionSettings Foam::magDEMInput::readInsertionSettings
 (
     const dictionary& dict,
@@ -374,8 +489,17 @@ magDEM::InsertionSettings Foam::magDEMInput::readInsertionSettings
 )
 {
     magDEM::InsertionSettings in;
-    in.diameter = checkedScalar(dict, "diameter", 1e-9, 1.0);
-    in.diameterSpread = checkedScalar(dict, "diameterSpread", 0.0, 0.99, 0.0);
+    if (dict.found("distribution"))
+    {
+        refuseBesideDistribution(dict, "diameterSpread");
+        refuseBesideDistribution(dict, "diameter");
+        in.distribution = readSizeDistribution(dict);
+    }
+    else
+    {
+        in.diameter = checkedScalar(dict, "diameter", 1e-9, 1.0);
+        in.diameterSpread = checkedScalar(dict, "diameterSpread", 0.0, 0.99, 0.0);
+    }
     in.solidDensity = settings.solidDensity;
     in.count = checkedLabel(dict, "count", 0, labelMax, 0);
     if (in.count == 0)
@@ -442,6 +566,10 @@ magDEM::Particles Foam::magDEMInput::readInitialParticles
     magDEM::Particles p = createParticles(dict, settings, caseDir);
     if (p.size() > 0)
     {
+        const magDEM::SizeStatistics d = magDEM::sizeStatistics(p);
+        Info<< "Particle sizes (number distribution, m): " << d.count << " beads, smallest "
+            << d.smallest << ", d10 " << d.d10 << ", d50 " << d.d50 << ", d90 " << d.d90
+            << ", largest " << d.largest << ", mean " << d.mean << ", Sauter d32 " << d.sauter << nl;
         const auto [smallest, largest] = std::minmax_element(p.diameter.begin(), p.diameter.end());
         warnImplausible(dict, "diameter (smallest)", *smallest, 1e-8, 1e-3, "m");
         warnImplausible(dict, "diameter (largest)", *largest, 1e-8, 1e-3, "m");

@@ -111,6 +111,11 @@ void addContact(dictionary& d, const magDEM::SceneSettings& s)
     c.add("muStatic", k.muStatic);
     c.add("muDynamic", k.muDynamic);
     c.add("rotation", Switch(s.rotation));
+    const bool rolling = k.rollingResistance.model != magDEM::RollingResistance::Model::none;
+    dictionary r;
+    r.add("model", word(rolling ? "constantTorque" : "none"));
+    if (rolling) r.add("coefficient", k.rollingResistance.coefficient);
+    c.add("rollingResistance", r);
     d.add("contactProps", c);
 }
 
@@ -141,6 +146,33 @@ void addNumerics(dictionary& d, const magDEM::Simulation& sim)
     d.add("walls", w);
 }
 
+// particles/distribution as used; a table file by its name
+dictionary sizeDistribution(const dictionary& given, const magDEM::SizeDistributionSettings& d)
+{
+    using Type = magDEM::SizeDistributionSettings::Type;
+    dictionary r;
+    switch (d.type)
+    {
+        case Type::lognormal:
+            r.add("type", word("lognormal"));
+            r.add("median", d.median);
+            r.add("geometricSd", d.geometricSd);
+            r.add("truncation", d.truncation);
+            break;
+        case Type::normal:
+            r.add("type", word("normal"));
+            r.add("mean", d.mean);
+            r.add("sd", d.sd);
+            r.add("truncation", d.truncation);
+            break;
+        default:
+            r.add("type", word("tabulated"));
+            if (given.found("file")) r.add("file", given.get<fileName>("file"));
+            else r.add("table", given.get<List<Tuple2<scalar, scalar>>>("table"));
+    }
+    return r;
+}
+
 // particles: a file as given; a random insertion with its defaults
 dictionary particles(const dictionary& input, const magDEM::SceneSettings& s)
 {
@@ -155,8 +187,15 @@ dictionary particles(const dictionary& input, const magDEM::SceneSettings& s)
     }
     const magDEM::InsertionSettings in = magDEMInput::readInsertionSettings(given, s);
     p.add("insertion", word("random"));
-    p.add("diameter", in.diameter);
-    p.add("diameterSpread", in.diameterSpread);
+    if (given.isDict("distribution"))
+    {
+        p.add("distribution", sizeDistribution(given.subDict("distribution"), in.distribution));
+    }
+    else
+    {
+        p.add("diameter", in.diameter);
+        p.add("diameterSpread", in.diameterSpread);
+    }
     if (in.count > 0) p.add("count", label(in.count));
     else p.add("solidFraction", in.solidFraction);
     p.add("seed", label(in.seed));
