@@ -16,8 +16,15 @@
 // getrusage, both above the start of the program) and a count of the
 // capacities of the particle and neighbour-list arrays.
 //
+// Sizes (--sizes): "mono" (every bead 5 um, the monodisperse pair loop),
+// "uniform:s" (5 um +- s, e.g. uniform:0.01) or "lognormal:g" (median 5 um,
+// geometric sd g, truncated at 3 sd; doc/models/polydispersity.md): the cost
+// of the polydisperse pair loop. --width: the box's x and y edge [m] (4e-5;
+// a wider distribution needs a wider box: the neighbour list's reach, 3.3
+// largest diameters, must stay below half the edge).
+//
 //   magDEMBenchFiltration [--mode speed|memory] [--n 700] [--steps 20000] [--reps 3] [--seed 1]
-//       [--threads 1]
+//       [--threads 1] [--sizes mono] [--width 4e-5]
 #include "BenchSupport.hpp"
 
 #include "magDEM/scene/Insertion.hpp"
@@ -42,10 +49,31 @@ SceneSettings referenceScene(const Domain& box, int threads)
     return s;
 }
 
-Particles suspension(const Domain& box, long n, std::uint64_t seed)
+// The size distribution of --sizes (mono, uniform:s, lognormal:g).
+SizeDistributionSettings sizesOf(const std::string& sizes)
+{
+    SizeDistributionSettings d;
+    d.diameter = 5e-6;
+    const auto colon = sizes.find(':');
+    const std::string kind = sizes.substr(0, colon);
+    const double value = colon == std::string::npos ? 0.0 : std::stod(sizes.substr(colon + 1));
+    if (kind == "uniform") d.spread = value;
+    else if (kind == "lognormal") {
+        d.type = SizeDistributionSettings::Type::lognormal;
+        d.median = 5e-6;
+        d.geometricSd = value;
+    } else if (kind != "mono")
+        throw std::invalid_argument("--sizes '" + sizes + "': expected mono, uniform:s or lognormal:g");
+    return d;
+}
+
+Particles suspension(const Domain& box, long n, std::uint64_t seed, const std::string& sizes = "mono")
 {
     InsertionSettings insert;
-    insert.diameter = 5e-6;
+    const SizeDistributionSettings d = sizesOf(sizes);
+    insert.diameter = d.diameter;
+    insert.diameterSpread = d.spread;
+    insert.distribution = d;
     insert.solidDensity = 1400.0;
     insert.count = n;
     insert.seed = seed;
@@ -63,12 +91,15 @@ int speed(const bench::Options& opt)
     const long n = opt.integer("n", 700);
     const long steps = opt.integer("steps", 20000);
     const int reps = static_cast<int>(opt.integer("reps", 3));
+    const double width = opt.number("width", 4e-5);
     Domain box;
-    box.hi = Vec3(4e-5, 4e-5, 3e-4);
+    box.hi = Vec3(width, width, 3e-4);
     const int threads = static_cast<int>(opt.integer("threads", 1));
     const SceneSettings s = referenceScene(box, threads);
-    const Particles start = suspension(box, n, static_cast<std::uint64_t>(opt.integer("seed", 1)));
-    std::cout << "# magDEM reference filtration scene: N = " << n << ", threads " << threads << "\n";
+    const std::string sizes = opt.get("sizes", "mono");
+    const Particles start = suspension(box, n, static_cast<std::uint64_t>(opt.integer("seed", 1)), sizes);
+    std::cout << "# magDEM reference filtration scene: N = " << n << ", threads " << threads << ", sizes "
+              << sizes << "\n";
     for (int rep = 1; rep <= reps; ++rep) {
         Simulation sim(s, start);
         bench::printResult("filtration", n, threads, steps, rep,

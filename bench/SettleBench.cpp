@@ -25,7 +25,9 @@
 //
 //   magDEMBenchSettle --n 10000 [--parts ASB] [--steps 2000] [--settle 18000]
 //       [--dense-steps 2000] [--reps 3] [--bed DUMP] [--tile 1] [--dump FILE]
-//       [--seed 1] [--slow-interval 1000] [--threads 1] [--rotation 1]
+//       [--seed 1] [--slow-interval 1000] [--threads 1] [--rotation 1] [--rolling 0]
+// --rolling mu_r > 0: the constant-torque rolling resistance
+// (doc/models/rollingResistance.md; needs rotation).
 #include "BenchSupport.hpp"
 
 #include "magDEM/core/Random.hpp"
@@ -44,7 +46,7 @@ constexpr double density = 2500.0;
 constexpr double spacing = 1.2 * diameter;
 constexpr int layers = 16;
 
-SceneSettings settleScene(const Domain& box, int slowInterval, int threads, bool rotation)
+SceneSettings settleScene(const Domain& box, int slowInterval, int threads, bool rotation, double rolling)
 {
     SceneSettings s;
     s.domain = box;
@@ -64,6 +66,7 @@ SceneSettings settleScene(const Domain& box, int slowInterval, int threads, bool
     s.walls.liquidSurface = false;
     s.walls.filterMediumSliding = rotation;
     s.rotation = rotation;
+    if (rolling > 0.0) s.contact.rollingResistance = {RollingResistance::Model::constantTorque, rolling};
     s.integration.integrator = "exponentialVerlet"; // velocity Verlet without drag
     s.integration.timeStep = 1e-5;
     s.integration.slowInterval = slowInterval;
@@ -131,14 +134,15 @@ int main(int argc, char** argv)
     const int slowInterval = static_cast<int>(opt.integer("slow-interval", 1000));
     const int threads = static_cast<int>(opt.integer("threads", 1));
     const bool rotation = opt.integer("rotation", 1) != 0;
-    const auto scene = [&](const Domain& b) { return settleScene(b, slowInterval, threads, rotation); };
+    const double rolling = opt.number("rolling", 0.0);
+    const auto scene = [&](const Domain& b) { return settleScene(b, slowInterval, threads, rotation, rolling); };
 
     const int nx = std::max(1, static_cast<int>(std::lround(std::sqrt(nRequested / 16.0))));
     const long n = long(layers) * nx * nx;
     const Domain box = boxFor(nx);
     std::cout << "# magDEM settle benchmark: N requested " << nRequested << " -> " << n << " (nx = "
               << nx << "), threads " << threads << ", slowInterval " << slowInterval << ", rotation "
-              << (rotation ? "on" : "off") << "\n";
+              << (rotation ? "on" : "off") << ", rolling resistance " << rolling << "\n";
 
     if (parts.find('A') != std::string::npos)
         for (int rep = 1; rep <= reps; ++rep) {

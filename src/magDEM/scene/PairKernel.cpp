@@ -102,13 +102,15 @@ void runStages(const std::vector<PairStage>& stages, PairBlock& b)
 }
 
 // The rolling resistance torque (doc/models/rollingResistance.md, RR3) on i
-// of a contact of i and j, added to both beads (-M_r on j).
+// of a contact of i and j, added to both beads (-M_r on j). Monodisperse:
+// I_r = I/2 from i's mass alone.
 void addRollingTorque(const Particles& p, Vec3* const torque, const RollingResistance& rolling,
-                      Index i, Index j, double ai, double aj, const Vec3& normal, double normalForce,
-                      double dt)
+                      bool monodisperse, Index i, Index j, double ai, double aj, const Vec3& normal,
+                      double normalForce, double dt)
 {
-    const double inertia = RollingResistance::pairInertia(sphereMomentOfInertia(p.mass[i], p.diameter[i]),
-                                                          sphereMomentOfInertia(p.mass[j], p.diameter[j]));
+    const double Ii = sphereMomentOfInertia(p.mass[i], 2.0 * ai);
+    const double inertia = monodisperse ? 0.5 * Ii
+                                        : RollingResistance::pairInertia(Ii, sphereMomentOfInertia(p.mass[j], 2.0 * aj));
     const Vec3 moment = rolling.torque(normal, p.angularVelocity[i] - p.angularVelocity[j], normalForce,
                                        RollingResistance::pairRadius(ai, aj), inertia, dt);
     torque[i] += moment;
@@ -168,8 +170,8 @@ double applyPairForces(const Particles& p, Vec3* const force, [[maybe_unused]] V
                         torque[i] += torqueI;
                         torque[j] += uniform ? torqueI : Vec3(leverJ * moment);
                         if constexpr (Roll)
-                            addRollingTorque(p, torque, loop.contact->rollingResistance(), i, j, ai, aj,
-                                             normal, parts.normal.norm(), dt);
+                            addRollingTorque(p, torque, loop.contact->rollingResistance(), uniform != nullptr,
+                                             i, j, ai, aj, normal, parts.normal.dot(normal), dt);
                         return parts.normal + parts.tangential;
                     } else {
                         return loop.contact->force(coefficients, normal, overlap, v[i] - v[j], history[k], dt);

@@ -40,7 +40,7 @@ Vec3 Walls::forceOn(const Particles& p, Index i, const Domain& box, const Unifor
                 const Contact::Parts parts = medium_.forceParts(c, Vec3::UnitZ(), overlap, vContact,
                                                                 filterSpring, dt, !noSlip);
                 torque += lever * parts.tangential.cross(Vec3::UnitZ());
-                torque += mediumRollingTorque(p, i, parts.normal.norm(), dt);
+                torque += mediumRollingTorque(p, i, parts.normal.z(), dt);
                 f += parts.normal + parts.tangential;
             } else {
                 f += medium_.wallForce(c, Vec3::UnitZ(), overlap, v, filterSpring, dt, noSlip);
