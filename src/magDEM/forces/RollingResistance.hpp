@@ -55,7 +55,6 @@ public:
     }
 
     bool on() const { return p_.model != Model::none; }
-    const Params& params() const { return p_; }
 
     // R_r of (RR2) for two spheres of radii ai, aj, m.
     static double pairRadius(double ai, double aj) { return ai * aj / (ai + aj); }

@@ -141,36 +141,6 @@ double SizeDistribution::diameter(double u) const
     return 0.0;
 }
 
-double SizeDistribution::cumulative(double d) const
-{
-    using Type = SizeDistributionSettings::Type;
-    const auto truncated = [&](double z) {
-        const double k = s_.truncation;
-        return std::clamp((standardCumulative(std::clamp(z, -k, k)) - lowTail_) / (highTail_ - lowTail_), 0.0, 1.0);
-    };
-    switch (s_.type) {
-    case Type::uniform: {
-        const double lo = s_.diameter * (1.0 - s_.spread), hi = s_.diameter * (1.0 + s_.spread);
-        return hi > lo ? std::clamp((d - lo) / (hi - lo), 0.0, 1.0) : (d < lo ? 0.0 : 1.0);
-    }
-    case Type::lognormal:
-        return d > 0.0 ? truncated(std::log(d / s_.median) / std::log(s_.geometricSd)) : 0.0;
-    case Type::normal:
-        return truncated((d - s_.mean) / s_.sd);
-    case Type::tabulated: {
-        const auto& t = s_.table;
-        if (d <= t.front()[0]) return 0.0;
-        if (d >= t.back()[0]) return 1.0;
-        const auto above = std::upper_bound(t.begin(), t.end(), d,
-                                            [](double value, const std::array<double, 2>& p) { return value < p[0]; });
-        const auto& p = *(above - 1);
-        const auto& q = *above;
-        return p[1] + (d - p[0]) / (q[0] - p[0]) * (q[1] - p[1]);
-    }
-    }
-    return 0.0;
-}
-
 std::vector<std::array<double, 2>> readSizeTable(const std::string& path)
 {
     std::ifstream in(path);

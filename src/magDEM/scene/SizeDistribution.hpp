@@ -51,14 +51,9 @@ public:
 
     // F^-1(u), u in [0, 1): the diameter [m] of the draw u.
     double diameter(double u) const;
-    // F(d), the number fraction of beads with a diameter below d [m].
-    double cumulative(double d) const;
-    double smallest() const { return diameter(0.0); }
     double largest() const { return largest_; }
     // The mean bead volume pi/6 <d^3> [m^3] (P5), for the count of a solid fraction.
     double meanVolume() const { return meanVolume_; }
-
-    const SizeDistributionSettings& settings() const { return s_; }
 
 private:
     double standardQuantile(double u) const; // of the truncated standard normal
