@@ -175,5 +175,21 @@ class SweepSummaryOfSyntheticRuns(unittest.TestCase):
             self.assertGreater(os.path.getsize(os.path.join(self.tmp.name, name)), 0)
 
 
+class BeadDiameterOfTheForceBalance(unittest.TestCase):
+    """particles/diameter, else a distribution's median or mean; a table: no
+    force balance (nan), not a critical field of infinity."""
+
+    def test_diameter_median_mean_or_none(self):
+        sys.path.insert(0, os.path.dirname(SWEEP_SUMMARY))
+        import sweepSummary
+        self.assertEqual(sweepSummary.bead_diameter({"diameter": 5e-6}), 5e-6)
+        self.assertEqual(sweepSummary.bead_diameter({"median": 4e-6, "geometricSd": 1.2}), 4e-6)
+        self.assertEqual(sweepSummary.bead_diameter({"mean": 6e-6, "sd": 1e-7}), 6e-6)
+        table = {"solidDensity": 1400.0, "liquidDensity": 1000.0, "viscosity": 1e-3,
+                 "saturation": 22.6, "initialSusceptibility": 1.0}
+        self.assertTrue(math.isnan(sweepSummary.bead_diameter(table)))
+        self.assertTrue(math.isnan(sweepSummary.critical_field(table, 1e-4, 38.2)))
+
+
 if __name__ == "__main__":
     unittest.main()

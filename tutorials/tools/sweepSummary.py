@@ -80,17 +80,29 @@ def magnetisation(p, B):
     return langevin(B, p["saturation"], p["initialSusceptibility"], p["solidDensity"])
 
 
+def bead_diameter(p):
+    """The bead diameter of the force balance: particles/diameter, or of a
+    particles/distribution its median (lognormal) or mean (normal); nan for
+    a tabulated one (doc/models/polydispersity.md)."""
+    for key in ("diameter", "median", "mean"):
+        if key in p:
+            return p[key]
+    return math.nan
+
+
 def holding_speed(p, B, gradient_per_tesla):
     """Liquid speed at which the magnetic force balances drag and gravity:
     rho_s M(B) gradB = 18 eta v / d^2 + (rho_s - rho_l) g (per particle volume)."""
     lift = p["solidDensity"] * magnetisation(p, B) * gradient_per_tesla * B
     weight = (p["solidDensity"] - p["liquidDensity"]) * 9.81
-    return max(0.0, (lift - weight) * p["diameter"] ** 2 / (18.0 * p["viscosity"]))
+    return max(0.0, (lift - weight) * bead_diameter(p) ** 2 / (18.0 * p["viscosity"]))
 
 
 def critical_field(p, speed, gradient_per_tesla):
     """Smallest B whose holding speed reaches the liquid speed (inf above 100 T)."""
     holds = lambda B: holding_speed(p, B, gradient_per_tesla) >= speed
+    if math.isnan(bead_diameter(p)):
+        return math.nan
     if not holds(100.0):
         return math.inf
     lo, hi = 0.0, 100.0
@@ -102,7 +114,7 @@ def critical_field(p, speed, gradient_per_tesla):
 
 def structuring(p, v, B):
     m = magnetisation(p, B)
-    return math.inf if m <= 0 else 432 * p["viscosity"] * v / (MU0 * p["solidDensity"] ** 2 * m ** 2 * p["diameter"])
+    return math.inf if m <= 0 else 432 * p["viscosity"] * v / (MU0 * p["solidDensity"] ** 2 * m ** 2 * bead_diameter(p))
 
 
 def filter_area(flow):
