@@ -249,6 +249,44 @@ TEST_P(SpinDown, RotationalEnergyNeverIncreasesAndSpinStopsAtTheTorqueBalance)
 
 INSTANTIATE_TEST_SUITE_P(RollingResistance, SpinDown, testing::Values(false, true));
 
+TEST(RollingResistance, ObliqueCollisionConservesAngularMomentum)
+{
+    // The rolling torque is a couple (M_r on i, -M_r on j): two spinning
+    // spheres of 1 and 1.5 mm hitting off-centre in free space keep
+    // sum (m x cross v + I omega) to 1e-11 relative, as without it
+    // (RotationTest), while the rolling torque changes the spins (checked
+    // against the same collision without it).
+    SceneSettings s = drySpheres(0.5, 0.3);
+    s.models.gravity = false;
+    s.walls.filterMedium = false;
+    Particles p;
+    p.add(Vec3(0.0092, 0.0100, 0.0100), 1.0e-3, s.solidDensity, Vec3(0.2, 0.0, 0.01));
+    p.add(Vec3(0.0105, 0.0104, 0.0101), 1.5e-3, s.solidDensity, Vec3(-0.1, 0.0, 0.0));
+    p.angularVelocity[0] = Vec3(3.0, -20.0, 40.0);
+    p.angularVelocity[1] = Vec3(-5.0, 10.0, 0.0);
+    const auto angularMomentum = [](const Particles& q) {
+        Vec3 sum = Vec3::Zero();
+        for (Index i = 0; i < q.size(); ++i)
+            sum += q.mass[i] * q.position[i].cross(q.velocity[i])
+                   + sphereMomentOfInertia(q.mass[i], q.diameter[i]) * q.angularVelocity[i];
+        return sum;
+    };
+    const auto collide = [&](const SceneSettings& settings) {
+        Simulation sim(settings, p);
+        for (int k = 0; k < 3000; ++k) sim.step(); // approach, contact, separation
+        return sim.particles();
+    };
+    const Particles q = collide(s);
+    SceneSettings free = s;
+    free.contact.rollingResistance = {};
+    const Particles unresisted = collide(free);
+    ASSERT_GT((q.position[indexOf(q, 0)] - q.position[indexOf(q, 1)]).norm(), 1.25e-3) << "still in contact";
+    double orbitalScale = 0.0;
+    for (Index i = 0; i < q.size(); ++i) orbitalScale += q.mass[i] * q.position[i].norm() * q.velocity[i].norm();
+    EXPECT_LT((angularMomentum(q) - angularMomentum(p)).norm(), 1e-11 * orbitalScale);
+    EXPECT_GT((q.angularVelocity[indexOf(q, 0)] - unresisted.angularVelocity[indexOf(unresisted, 0)]).norm(), 1.0);
+}
+
 TEST(RollingResistance, WithoutRotationIsRefused)
 {
     SceneSettings s = drySpheres(0.5, 0.1);
