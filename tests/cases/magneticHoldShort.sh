@@ -1,6 +1,6 @@
 # The magneticHold tutorial at B = 0 and 0.1 T (its Allrun, FIELDS="0 0.1"):
 # a cake forms at 0 T; at 0.1 T, above the force-balance B_crit, the field
-# holds the beads: no deposit forms during filtration, and the descending
+# holds the beads: no cake forms during filtration, and the descending
 # surface stops above the beads it swept onto the medium (C23b) without
 # crushing them. B_crit of the force balance against a bisection of its own:
 #   rho_s V M(B) 3820 B = (rho_s - rho_l) V g + 3 pi eta d v,  v = dp/(eta R_m)
@@ -17,7 +17,14 @@ value() { # <B> <column>
 }
 check "a cake forms at 0 T" test "$(value 0 cakeFormsDuringFiltration_fraction)" = 1
 check "no cake forms at 0.1 T" test "$(value 0.1 cakeFormsDuringFiltration_fraction)" = 0
-check "no deposit at 0.1 T" test "$(value 0.1 depositParticles_mean)" = 0
+# After the batch the surface has stopped on the beads it swept onto the
+# medium, and a swept bead come to rest there counts as deposit (C22, C23b):
+# at most a few (1 % of the beads), no cake (at 0 T the deposit is the cake).
+beads=$(awk '/particles in box/ { print $2; exit }' runs/B_0.1/log.magFiltFoam)
+check "at 0.1 T the final deposit is at most the swept beads: $(value 0.1 depositParticles_mean) beads" \
+    awk -v n="$(value 0.1 depositParticles_mean)" -v N="$beads" 'BEGIN { exit !(n <= 0.01 * N) }'
+check "at 0 T the deposit is a cake of $(value 0 depositParticles_mean) beads" \
+    awk -v n="$(value 0 depositParticles_mean)" -v N="$beads" 'BEGIN { exit !(n > 0.5 * N) }'
 check "the surface never crushed the swept beads" awk '/largest overlap so far/ { r = $6 } END { exit !(r > 0 && r < 5) }' \
     runs/B_0.1/log.magFiltFoam
 Bcrit=$(awk 'BEGIN { pi = atan2(0, -1); mu0 = 1.25663706212e-6; rs = 1400; rl = 1000; d = 5e-6
