@@ -47,17 +47,29 @@ void assign(const std::vector<magDEM::Vec3>& v, Foam::List<Foam::vector>& values
 }
 
 
+// Whether slab `owner` is this processor's or, through the periodic face
+// too, a neighbour's
+bool ownOrNeighbour(int owner, int processors, bool periodic)
+{
+    const int me = Foam::Pstream::myProcNo();
+    const int d = owner - me;
+    return d == 0 || d == 1 || d == -1 || (periodic && (d == processors - 1 || d == 1 - processors));
+}
+
+
 // A parallel restart: the beads of all processors' states, each once (a
 // decomposed run's, each processor its own, or a serial state copied to
-// every processor). Each processor keeps its own file's beads when they are
-// all in its slab and no bead is in two files; otherwise the merged beads
-// are split by the slabs and historyLoss says why (beads migrate at list
-// builds only: one may lie beyond its slab at a write time)
+// every processor). Each processor keeps its own file's beads when no bead
+// is in two files and each lies in its slab or, with the engine states that
+// continue them (withState), in a neighbour's (beads migrate at list builds
+// only: one may lie beyond its slab at a write time); otherwise the merged
+// beads are split by the slabs and historyLoss says why
 magDEM::Particles splitRestart
 (
     const magDEM::Particles& read,
     const magDEM::DomainDecomposition& slabs,
     const magDEM::Domain& domain,
+    bool withState,
     std::string& historyLoss
 )
 {
@@ -67,7 +79,9 @@ magDEM::Particles splitRestart
     label strangers = 0;
     for (magDEM::Index i = 0; i < read.size(); ++i)
     {
-        strangers += slabs.ownerOf(domain.wrap(read.position[i]).x()) != Pstream::myProcNo();
+        const int owner = slabs.ownerOf(domain.wrap(read.position[i]).x());
+        strangers += owner != Pstream::myProcNo()
+            && !(withState && ownOrNeighbour(owner, slabs.processors(), domain.periodicX));
     }
     reduce(strangers, sumOp<label>());
     if (readTotal == whole.size() && strangers == 0)
@@ -78,7 +92,9 @@ magDEM::Particles splitRestart
       ? "the particle state of the start time is not the processors' own (a state"
         " decomposed afresh, e.g. a serial one that decomposePar copied to every processor)"
       : Foam::name(strangers) + " beads of the processors' states lie outside their"
-        " processor's slab (they would migrate at the next list build)";
+        " processor's slab" + std::string(withState ? " and its neighbours'"
+                                        : " (they would migrate at the next list build) and"
+                                          " no engine state continues them");
     for (magDEM::Vec3& x : whole.position)
     {
         x = domain.wrap(x);
@@ -173,7 +189,9 @@ magDEM::Particles Foam::magDEMCloud::startParticles
         // the same initial beads on every processor (the same seed)
         return magDEM::ownedBy(read, slabs_, Pstream::myProcNo());
     }
-    return splitRestart(read, slabs_, settings.domain, historyLoss);
+    const bool withState =
+        returnReduce(isFile(engineStateFile(mesh_.time(), mesh_.time().timeName())), andOp<bool>());
+    return splitRestart(read, slabs_, settings.domain, withState, historyLoss);
 }
 
 
@@ -247,19 +265,42 @@ Foam::magDEMCloud::magDEMCloud
       ? returnReduce(particles.meanDiameter()*particles.size(), sumOp<scalar>())/max(total, 1)
       : particles.meanDiameter();
     settings.auditCakePressure = flow.cakePressure(total, meanDiameter);
+    // A decomposed run continued from its processors' own states is built
+    // from them (a bead may have left its slab since the last list build)
+    const fileName engineState(engineStateFile(mesh.time(), mesh.time().timeName()));
+    const bool exactParallel = Pstream::parRun() && continuing && historyLoss.empty()
+        && returnReduce(isFile(engineState), andOp<bool>());
     magDEMAdapter::guarded("building the scene", [&]
     {
-        simulation_ = Pstream::parRun()
-          ? std::make_unique<magDEM::Simulation>
+        if (exactParallel)
+        {
+            simulation_ = std::make_unique<magDEM::Simulation>
+            (
+                settings, std::move(particles), communicator_, slabs_,
+                magDEM::readEngineState(engineState)
+            );
+        }
+        else if (Pstream::parRun())
+        {
+            simulation_ = std::make_unique<magDEM::Simulation>
             (
                 settings, std::move(particles), communicator_, slabs_
-            )
-          : std::make_unique<magDEM::Simulation>(settings, std::move(particles));
+            );
+        }
+        else
+        {
+            simulation_ = std::make_unique<magDEM::Simulation>(settings, std::move(particles));
+        }
     });
 
-    if (continuing)
+    if (exactParallel)
     {
-        continueFrom(engineStateFile(mesh.time(), mesh.time().timeName()), historyLoss);
+        Info<< "magDEM: continuing exactly from " << engineState << " (step "
+            << simulation_->stepCount() << ", t = " << simulation_->time() << " s)" << endl;
+    }
+    else if (continuing)
+    {
+        continueFrom(engineState, historyLoss);
     }
     magDEMAdapter::guarded("resolving the settings", [&] { recordSettings(dict, flow); });
     voxels_ = std::make_unique<meshVoxels>(mesh, simulation_->domain());

@@ -116,13 +116,26 @@ Simulation::Simulation(const SceneSettings& settings, Particles particles)
 {
 }
 
+Simulation::Simulation(const SceneSettings& settings, Particles owned, std::shared_ptr<Communicator> communicator,
+                       DomainDecomposition slabs, const SimulationState& continued)
+    : Simulation(settings, std::move(owned), std::move(communicator), std::move(slabs), &continued)
+{
+}
+
 Simulation::Simulation(const SceneSettings& settings, Particles owned,
                        std::shared_ptr<Communicator> communicator, DomainDecomposition slabs)
+    : Simulation(settings, std::move(owned), std::move(communicator), std::move(slabs), nullptr)
+{
+}
+
+Simulation::Simulation(const SceneSettings& settings, Particles owned, std::shared_ptr<Communicator> communicator,
+                       DomainDecomposition slabs, const SimulationState* continued)
     : settings_(resolvedSettings(settings, sceneSizes(owned, *communicator), communicator->size())),
       particles_(std::move(owned)),
       communicator_(std::move(communicator)),
       slabs_(std::move(slabs)),
       owned_(particles_.size()),
+      continuing_(continued != nullptr),
       integrator_(isOverdamped(settings.integration.integrator)
                       ? nullptr : makeIntegrator(settings.integration.integrator)),
       magnetisationLaw_(makeMagnetisationLaw(settings_.magnetisationLaw, settings_.magnetisation)),
@@ -140,7 +153,7 @@ Simulation::Simulation(const SceneSettings& settings, Particles owned,
     cutoffDistance_ = cutoffFactor_ * dMax;
     neighbours_ = std::make_unique<NeighbourList>(cutoffDistance_,
                                                   settings_.neighbours.skinDiameters * dMax);
-    if (communicator_->size() > 1) startDistribution();
+    if (communicator_->size() > 1) startDistribution(continuing_);
     drag_.liquidVelocity.assign(particles_.size(), Vec3::Zero());
     if (models.drag) {
         const StokesDrag stokes{{settings_.viscosity}};
@@ -172,6 +185,8 @@ Simulation::Simulation(const SceneSettings& settings, Particles owned,
     wrapPositions(); // the pair loop expects positions in the primary box
     refreshSlowCadence();
     computeForces();
+    if (continued) setState(*continued);
+    continuing_ = false;
 }
 
 Simulation::~Simulation() = default;
@@ -230,7 +245,7 @@ void Simulation::refreshSlowCadence()
 {
     // Spatial sort keeps neighbours close in memory; history follows the ids.
     // Distributed: the owned beads only, the ghosts come after them.
-    if (distributed()) {
+    if (distributed() && !continuing_) { // a state to continue from brings its own list
         dropGhosts();
         migrate();
     }

@@ -46,6 +46,12 @@ public:
     // it owns (ownedBy). One processor: the serial scene.
     Simulation(const SceneSettings& settings, Particles owned,
                std::shared_ptr<Communicator> communicator, DomainDecomposition slabs);
+    // The same continued from this processor's state() of an earlier run
+    // (its beads as it wrote them): beads that had left the slab since its
+    // last list build stay this processor's until the next, as in the
+    // uninterrupted run, which this one then equals to the last bit.
+    Simulation(const SceneSettings& settings, Particles owned, std::shared_ptr<Communicator> communicator,
+               DomainDecomposition slabs, const SimulationState& continued);
     ~Simulation();
 
     bool distributed() const { return halo_ != nullptr; }
@@ -125,6 +131,8 @@ public:
     ForceBreakdown forceBreakdown(Index i) const;
 
 private:
+    Simulation(const SceneSettings& settings, Particles owned, std::shared_ptr<Communicator> communicator,
+               DomainDecomposition slabs, const SimulationState* continued);
     void computeForces();
     void addPairForces(bool withContact); // the active pair laws, contact if withContact
     void wrapPositions();
@@ -144,7 +152,7 @@ private:
 
     // Distributed (SimulationDistributed.cpp).
     struct Halo;
-    void startDistribution(); // checks the decomposition and the owned beads
+    void startDistribution(bool continuing); // checks the decomposition and the owned beads
     template <class Visit> void forEachParticleArray(IntegratorHistory& history, Visit&& visit);
     void dropGhosts();
     void migrate();          // owned beads outside the slab to their new owners
@@ -167,6 +175,7 @@ private:
     std::unique_ptr<Halo> halo_;  // nullptr: serial
     Index owned_ = 0;
     long migrations_ = 0;
+    bool continuing_ = false; // constructed to continue from a state: no migration before it is set
     std::vector<PairSpring> arrivedSprings_; // of migrated beads, set at the next build
     std::unique_ptr<NeighbourList> neighbours_;
     std::unique_ptr<Integrator> integrator_;

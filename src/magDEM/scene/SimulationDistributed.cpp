@@ -66,29 +66,34 @@ void Simulation::forEachParticleArray(IntegratorHistory& history, Visit&& visit)
     for (auto& array : history.arrays) visit(array);
 }
 
-void Simulation::startDistribution()
+void Simulation::startDistribution(bool continuing)
 {
     const int rank = communicator_->rank(), processors = communicator_->size();
     if (slabs_.processors() != processors)
         throw std::invalid_argument("magDEM: the domain decomposition has " + std::to_string(slabs_.processors())
                                     + " slabs for " + std::to_string(processors) + " processors");
     slabs_.check(settings_.domain, neighbours_->listRadius());
+    halo_ = std::make_unique<Halo>();
+    const bool periodic = settings_.domain.periodicX;
+    auto& sides = halo_->side;
+    sides[left].rank = rank > 0 ? rank - 1 : (periodic ? processors - 1 : -1);
+    sides[right].rank = rank + 1 < processors ? rank + 1 : (periodic ? 0 : -1);
+    // A continued run may hold beads that entered a neighbour's slab since
+    // the last list build (they migrate at the next one).
     Index strangers = 0;
-    for (Index i = 0; i < particles_.size(); ++i)
-        strangers += slabs_.ownerOf(settings_.domain.wrap(particles_.position[i]).x()) != rank;
+    for (Index i = 0; i < particles_.size(); ++i) {
+        const int owner = slabs_.ownerOf(settings_.domain.wrap(particles_.position[i]).x());
+        strangers += owner != rank && !(continuing && (owner == sides[left].rank || owner == sides[right].rank));
+    }
     const std::int64_t misplaced = communicator_->sum(static_cast<std::int64_t>(strangers));
     if (misplaced > 0)
         throw std::invalid_argument("magDEM: " + std::to_string(misplaced)
                                     + " beads were given to a processor whose slab does not hold"
-                                      " their centre; give each processor ownedBy(all, slabs, rank)");
-    halo_ = std::make_unique<Halo>();
+                                      " their centre; give each processor ownedBy(all, slabs, rank)"
+                                      " (or, to continue, the beads of its own state)");
     halo_->width = neighbours_->listRadius();
-    const bool periodic = settings_.domain.periodicX;
     const double length = settings_.domain.length().x();
-    auto& sides = halo_->side;
-    sides[left].rank = rank > 0 ? rank - 1 : (periodic ? processors - 1 : -1);
     sides[left].shift = rank > 0 ? 0.0 : length;    // the first slab's left is the box's right end
-    sides[right].rank = rank + 1 < processors ? rank + 1 : (periodic ? 0 : -1);
     sides[right].shift = rank + 1 < processors ? 0.0 : -length;
 }
 

@@ -258,8 +258,10 @@ TEST(DistributedMomentum, PairForcesAcrossProcessorsConserveMomentum)
     EXPECT_LT((end - start).norm(), 1e-10 * scale.norm());
 }
 
-// Processors' states taken midway and given to new Simulations (each with
-// its own beads): the continued run equals the uninterrupted one bitwise.
+// Processors' states taken midway, when some beads have left their slab
+// since the last list build (they migrate at the next), and given to new
+// Simulations (each with its own beads as written): the continued run equals
+// the uninterrupted one bitwise.
 TEST(DistributedRestart, ContinuedFromTheProcessorsStatesEqualsTheUninterruptedRun)
 {
     const SceneSettings s = driftScene("ABM3", false);
@@ -268,32 +270,36 @@ TEST(DistributedRestart, ContinuedFromTheProcessorsStatesEqualsTheUninterruptedR
     const DomainDecomposition slabs = DomainDecomposition::equalSlabs(s.domain, processors);
     std::mutex mutex;
     std::map<ParticleId, Bead> uninterrupted, continued;
+    std::int64_t strays = 0;
     InProcessCommunicator::run(processors, [&](std::shared_ptr<Communicator> comm) {
         Simulation a(s, ownedBy(all, slabs, comm->rank()), comm, slabs);
         a.setLiquidVelocity(sweep);
-        for (int k = 0; k < 205; ++k) a.step();
+        const auto outside = [&] {
+            std::int64_t n = 0;
+            for (Index i = 0; i < a.ownedCount(); ++i)
+                n += slabs.ownerOf(s.domain.wrap(a.particles().position[i]).x()) != comm->rank();
+            return comm->sum(n);
+        };
+        for (int k = 0; k < 205 || (outside() == 0 && k < 5000); ++k) a.step();
+        const std::int64_t away = outside();
         // what a processor writes: its owned beads and their engine state
-        Particles mine;
-        const Particles& p = a.particles();
+        Particles mine = a.particles();
         std::vector<Index> owned(a.ownedCount());
         for (Index i = 0; i < a.ownedCount(); ++i) owned[i] = i;
-        mine = p;
         mine.permute(owned);
-        mine.nextId = all.nextId;
-        const Simulation::State state = a.state();
-        Simulation b(s, mine, comm, slabs);
-        b.setState(state);
-        b.setTime(a.time());
+        Simulation b(s, mine, comm, slabs, a.state());
         for (int k = 0; k < 300; ++k) {
             a.step();
             b.step();
         }
         const std::lock_guard<std::mutex> lock(mutex);
+        strays = away;
         for (Index i = 0; i < a.ownedCount(); ++i)
             uninterrupted[a.particles().id[i]] = {a.particles().position[i], a.particles().velocity[i], {}};
         for (Index i = 0; i < b.ownedCount(); ++i)
             continued[b.particles().id[i]] = {b.particles().position[i], b.particles().velocity[i], {}};
     });
+    EXPECT_GT(strays, 0); // the case of a bead beyond its slab at the write
     ASSERT_EQ(continued.size(), all.id.size());
     for (const auto& [id, bead] : uninterrupted) {
         ASSERT_TRUE(continued.count(id));
