@@ -95,6 +95,7 @@ int main(int argc, char *argv[])
     const autoPtr<flowModel> flow(flowModel::New(mesh, dict));
     s.auditLiquidSpeed = flow->characteristicSpeed();
     s.auditCakePressure = flow->cakePressure(particles.size(), d);
+    magDEMInput::resolveAutomaticForceModels(s, particles);
     const magDEM::ForceAudit audit = magDEMAdapter::guarded(dict, "audit the forces", [&]
     {
         s.contact.forceScale = magDEM::resolveForceScale(s, d, particles.size());

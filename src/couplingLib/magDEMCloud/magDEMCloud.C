@@ -104,6 +104,7 @@ Foam::magDEMCloud::magDEMCloud
     }
 
     settings.auditCakePressure = flow.cakePressure(particles.size(), particles.meanDiameter());
+    magDEMInput::resolveAutomaticForceModels(settings, particles);
     magDEMAdapter::guarded("building the scene", [&]
     {
         simulation_ = std::make_unique<magDEM::Simulation>(settings, std::move(particles));

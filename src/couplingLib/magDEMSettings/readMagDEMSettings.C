@@ -7,10 +7,12 @@
 #include "Switch.H"
 
 #include "magDEM/integrators/Integrator.hpp"
+#include "magDEM/scene/ForceAudit.hpp"
 #include "magDEM/scene/Insertion.hpp"
 #include "magDEM/scene/Simulation.hpp"
 
 #include <algorithm>
+#include <sstream>
 #include <thread>
 #include <type_traits>
 #include <vector>
@@ -56,9 +58,44 @@ void readDomain(const fvMesh& mesh, magDEM::Domain& domain)
     domain.periodicY = periodicNormals.y() > 0.99;
 }
 
-// forceModels: the one-body models, contact, and the registry's pair laws.
+// forceModels auto: every model is a candidate, and the audit keeps those
+// the scene needs (magDEM::chooseForceModels, doc/theory/forceAudit.md)
+// once the beads and the flow are known; forceModelsAutoThreshold is its
+// theta (FA3) and is read only then.
+bool readAutomaticForceModels(const dictionary& dict, magDEM::SceneSettings& s)
+{
+    const word thresholdKey("forceModelsAutoThreshold");
+    const bool automatic = dict.lookup("forceModels")[0].isWord();
+    if (automatic)
+    {
+        const word given(dict.get<word>("forceModels"));
+        if (given != "auto")
+        {
+            FatalIOErrorInFunction(dict)
+                << "Entry 'forceModels' of dictionary " << dict.name() << " is '" << given
+                << "'; expected auto or a list of models, e.g. (gravity drag contact)"
+                << exit(FatalIOError);
+        }
+        s.models.automatic = true;
+        s.models.autoThreshold = checkedScalar(dict, thresholdKey, 0.0, 1.0, s.models.autoThreshold);
+    }
+    else if (dict.found(thresholdKey))
+    {
+        FatalIOErrorInFunction(dict)
+            << "Entry '" << thresholdKey << "' of dictionary " << dict.name()
+            << " is read only with forceModels auto, but forceModels is the list "
+            << dict.get<wordList>("forceModels")
+            << "; remove it, or set forceModels auto" << exit(FatalIOError);
+    }
+    return automatic;
+}
+
+// forceModels: the one-body models, contact, and the registry's pair laws,
+// or auto (all of them candidates).
 void readForceModels(const dictionary& dict, magDEM::SceneSettings& s)
 {
+    if (readAutomaticForceModels(dict, s)) return;
+
     auto& m = s.models;
     const std::pair<const char*, bool*> oneBodyAndContact[] =
     {
@@ -249,7 +286,7 @@ void checkEntries(const dictionary& dict)
     wordList topLevel
     {
         "FoamFile", "flowModel", "ruth1DProps", "cfd3DProps", "cakeAnalysisProps",
-        "forceModels", "material", "gravity", "magneticField", "magnetisation",
+        "forceModels", "forceModelsAutoThreshold", "material", "gravity", "magneticField", "magnetisation",
         "contactProps", "neighbourSearch", "integration", "walls", "particles", "vtkOutput"
     };
     for (const char* name : magDEM::pairLawNames()) topLevel.append(propsName(name));
@@ -364,6 +401,35 @@ magDEM::SceneSettings Foam::magDEMInput::readSceneSettings
     checkRotationIntegrator(dict, s);
     checkCutoffReach(dict, s);
     return s;
+}
+
+
+void Foam::magDEMInput::resolveAutomaticForceModels
+(
+    magDEM::SceneSettings& settings,
+    const magDEM::Particles& particles
+)
+{
+    if (!settings.models.automatic) return;
+    const auto& d = particles.diameter;
+    if (d.empty())
+    {
+        FatalErrorInFunction
+            << "forceModels auto decides on the beads of the scene, but there are none;"
+            << " give forceModels as a list" << exit(FatalError);
+    }
+    const auto [smallest, largest] = std::minmax_element(d.begin(), d.end());
+    const magDEM::ForceModelChoice choice = magDEMAdapter::guarded("choosing the force models", [&]
+    {
+        return magDEM::chooseForceModels
+        (
+            settings, {*smallest, particles.meanDiameter(), *largest}
+        );
+    });
+    std::ostringstream log;
+    choice.print(log);
+    Info<< log.str().c_str() << endl;
+    magDEM::applyForceModelChoice(choice, settings);
 }
 
 

@@ -63,6 +63,15 @@ magDEM::InsertionSettings readInsertionSettings
     const magDEM::SceneSettings& settings
 );
 
+//- forceModels auto: the audit's choice (magDEM::chooseForceModels) for the
+//  smallest, mean and largest bead, printed and applied; nothing without auto.
+//  Needs settings.auditLiquidSpeed (the flow model's characteristic speed).
+void resolveAutomaticForceModels
+(
+    magDEM::SceneSettings& settings,
+    const magDEM::Particles& particles
+);
+
 //- Initial particles: random insertion or a file (relative to the case)
 magDEM::Particles readInitialParticles
 (

@@ -12,6 +12,12 @@
 // area d^2 of one bead of the bottom layer:
 //     F_load = (p_c + N |F_g + F_m| / A) d^2
 // It is active with contact: the contacts must hold it.
+//
+// forceModels auto (doc/theory/forceAudit.md, (FA1)-(FA3)): the audit keeps
+// a droppable model (magneticGradient and the pair laws) when its largest
+// force over the scene's diameters and gap range reaches a fraction of the
+// largest of drag, gravity-buoyancy and the magnetic gradient force on a
+// bead; gravity, drag and contact are always kept.
 #pragma once
 
 #include "magDEM/scene/SceneSettings.hpp"
@@ -49,5 +55,33 @@ ForceAudit auditForces(const SceneSettings& settings, double diameter, Index par
 // The contact force scale of (S8): the given one, or when it is <= 0 the
 // largest active force of the audit (the cake load included).
 double resolveForceScale(const SceneSettings& settings, double diameter, Index particleCount = 0);
+
+// One model's decision under forceModels auto (FA3).
+struct ModelDecision {
+    std::string model;           // its name in forceModels
+    bool droppable = true;       // false: gravity, drag, contact (always kept)
+    bool candidate = true;       // on in the settings
+    bool kept = true;
+    double largestForce = 0.0;   // max_g |F_k(d, g)| at the deciding diameter [N] (FA1)
+    double referenceForce = 0.0; // F_ref(d) there [N] (FA2)
+    double ratio = 0.0;          // rho_k of (FA3); infinite when F_ref = 0 < F_k
+    double diameter = 0.0;       // the bead diameter that gave the largest ratio [m]
+};
+
+struct ForceModelChoice {
+    double threshold = 0.0; // theta of (FA3)
+    std::vector<ModelDecision> decisions; // in the order of forceModels' names
+    // "(gravity drag ...)": the models kept, as an explicit forceModels list
+    std::string keptList() const;
+    void print(std::ostream& os) const;
+};
+
+// forceModels auto: the decision (FA1)-(FA3) on the models of `settings`
+// that are on, for pairs of equal beads of each of `diameters` (the
+// scene's smallest, mean and largest), at settings.models.autoThreshold.
+ForceModelChoice chooseForceModels(const SceneSettings& settings, const std::vector<double>& diameters);
+
+// Switches off the dropped models; the settings are resolved (no longer auto).
+void applyForceModelChoice(const ForceModelChoice& choice, SceneSettings& settings);
 
 } // namespace magDEM

@@ -21,6 +21,11 @@ struct ModelSelection {
     bool drag = true;             // (S2) linear drag against the liquid
     bool magneticGradient = true; // (S3) external gradient force
     bool contact = true;          // (S7)-(S11) particle-particle and walls
+    // forceModels auto: the models that are on are candidates, and the
+    // audit keeps those whose force reaches autoThreshold of the bead's
+    // largest one-body force (ForceAudit.hpp, chooseForceModels)
+    bool automatic = false;
+    double autoThreshold = 0.01;
 };
 
 struct MagneticField {
