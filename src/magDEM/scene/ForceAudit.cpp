@@ -120,10 +120,16 @@ double resolveForceScale(const SceneSettings& s, double diameter, Index particle
 {
     if (s.contact.forceScale > 0.0) return s.contact.forceScale;
     const double largest = auditForces(s, diameter, particleCount).largestActiveForce();
-    if (!(largest > 0.0))
-        throw std::invalid_argument("magDEM: contact forceScale is 'auto' but no active force gives a scale;"
-                                    " set contact forceScale [N] > 0");
-    return largest;
+    if (largest > 0.0) return largest;
+    const auto& m = s.models;
+    if (!m.gravity && !m.drag && !m.magneticGradient && !m.contact && !s.anyPairLawOn())
+        throw std::invalid_argument(
+            "magDEM: every force model is off, so nothing sets the contact force scale (S8) or bounds the"
+            " time step; switch a model on in forceModels, or set contactProps/forceScale [N] > 0 and"
+            " integration/timeStep [s] > 0 for beads that move by their initial velocities alone");
+    throw std::invalid_argument("magDEM: contact forceScale is 'auto' but the models that are on give no force"
+                                " in this scene (no field, no flow, no gravity?); set contactProps/forceScale"
+                                " [N] > 0");
 }
 
 namespace {
