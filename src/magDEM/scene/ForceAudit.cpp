@@ -27,6 +27,17 @@ double cakeLoad(const SceneSettings& s, double d, double massMagnetisation, Inde
     const Vec3 side = s.domain.hi - s.domain.lo;
     return (s.auditCakePressure + particleCount * oneBody.norm() / (side.x() * side.y())) * d * d;
 }
+// (FA4) of doc/theory/forceAudit.md: the contact force that stops a bead
+// arriving at the liquid speed v on the filter medium within the allowed
+// overlap delta* = f d of (S8): (1/2) m v^2 = (2/5) F delta* for the
+// Hertzian F ~ overlap^{3/2}, so F = (5/4) m v^2 / delta*.
+double impactForce(const SceneSettings& s, double d)
+{
+    const double mass = s.solidDensity * sphereVolume(d);
+    const double allowedOverlap = s.contact.allowedOverlapFraction * d;
+    return 1.25 * mass * s.auditLiquidSpeed * s.auditLiquidSpeed / allowedOverlap;
+}
+
 double massMagnetisationOf(const SceneSettings& s)
 {
     return makeMagnetisationLaw(s.magnetisationLaw, s.magnetisation)->massMagnetisation(s.field.fluxDensity);
@@ -83,6 +94,7 @@ ForceAudit auditForces(const SceneSettings& s, double d, Index particleCount)
     });
     audit.rows.push_back(
         {"cake load", m.contact, cakeLoad(s, d, audit.massMagnetisation, particleCount), 0.0});
+    audit.rows.push_back({"impact", m.contact, impactForce(s, d), 0.0});
     return audit;
 }
 

@@ -11,7 +11,11 @@
 // gradient force: a lift presses the bed onto the liquid surface), on the
 // area d^2 of one bead of the bottom layer:
 //     F_load = (p_c + N |F_g + F_m| / A) d^2
-// It is active with contact: the contacts must hold it.
+// It is active with contact: the contacts must hold it. The row "impact"
+// (doc/theory/forceAudit.md, (FA4)) is the contact force that stops a bead
+// arriving at the liquid speed on the medium within the allowed overlap:
+//     F_impact = (5/4) m v^2 / delta*,  delta* = allowedOverlapFraction d
+// also active with contact (at high pressure it exceeds the cake load).
 //
 // forceModels auto (doc/theory/forceAudit.md, (FA1)-(FA3)): the audit keeps
 // a droppable model (magneticGradient and the pair laws) when its largest

@@ -148,12 +148,15 @@ TEST(ForceModelChoice, ApplySwitchesOffTheDroppedAndTheForceScaleFollows)
     SceneSettings s = automaticScene();
     s.auditLiquidSpeed = speedForVanDerWaalsRatio(s, 0.5 * s.models.autoThreshold);
     s.contact.forceScale = 0.0; // auto
+    // contact off (not a candidate): no cake load or impact row in the scale
+    s.models.contact = false;
     applyForceModelChoice(chooseForceModels(s, {d}), s);
     EXPECT_FALSE(s.models.automatic);
     EXPECT_FALSE(s.pairLaw<VanDerWaals>().on);
     EXPECT_FALSE(s.pairLaw<Dipole>().on);
     EXPECT_FALSE(s.models.magneticGradient);
-    EXPECT_TRUE(s.models.gravity && s.models.drag && s.models.contact);
+    EXPECT_TRUE(s.models.gravity && s.models.drag);
+    EXPECT_FALSE(s.models.contact);
     // forceScale auto: the largest active force, now the drag (S8)
     EXPECT_NEAR(resolveForceScale(s, d), stokesDrag(s, d, s.auditLiquidSpeed),
                 1e-12 * stokesDrag(s, d, s.auditLiquidSpeed));

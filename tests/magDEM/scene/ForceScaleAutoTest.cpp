@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
@@ -64,4 +65,26 @@ TEST(ForceScaleAuto, TheLargestActiveForceOtherwise)
     // the submerged weight (rho_s - rho_l) g pi d^3 / 6
     const double weight = 400.0 * 9.81 * 3.14159265358979 * 1.25e-16 / 6.0;
     EXPECT_NEAR(resolveForceScale(s, 5e-6), weight, 1e-12 * weight);
+}
+
+TEST(ForceScaleAuto, ImpactAtTheLiquidSpeedAtHighPressure)
+{
+    // (FA4): a bead arriving at v on the medium stops within delta* = f d
+    // when the Hertzian contact's energy (2/5) F_max delta* takes its
+    // (1/2) m v^2: F_max = (5/4) m v^2 / delta*, 5.5e-5 N at 6 m/s
+    SceneSettings s = automaticScale();
+    s.auditLiquidSpeed = 6.0;
+    const double d = 5e-6, pi = 3.14159265358979;
+    const double mass = s.solidDensity * pi * d * d * d / 6.0;
+    const double impact = 1.25 * mass * 36.0 / (s.contact.allowedOverlapFraction * d);
+    EXPECT_NEAR(resolveForceScale(s, d), impact, 1e-12 * impact);
+    // at 0.06 m/s it is 1e-4 of that, below van der Waals at contact
+    s.auditLiquidSpeed = 0.06;
+    EXPECT_LT(impact * 1e-4, resolveForceScale(s, d));
+    const ForceAudit audit = auditForces(s, d);
+    const auto row = std::find_if(audit.rows.begin(), audit.rows.end(),
+                                  [](const AuditRow& r) { return r.model == "impact"; });
+    ASSERT_NE(row, audit.rows.end());
+    EXPECT_NEAR(row->atContact, impact * 1e-4, 1e-12 * impact);
+    EXPECT_TRUE(row->active);
 }
