@@ -17,6 +17,39 @@ namespace {
 // Overlaps this many times the allowed one are taken as a blown-up step.
 constexpr double unstableOverlapRatio = 20.0;
 
+// Random close packing: a column below the liquid surface that holds more
+// solid than this has had the surface come down onto its beads.
+constexpr double randomClosePacking = 0.64;
+
+// The solid fraction of the column between the filter medium and the
+// liquid surface (beads with their centre below the surface).
+double solidFractionBelowSurface(const Simulation& sim)
+{
+    const Domain& box = sim.domain();
+    const Particles& p = sim.particles();
+    double solid = 0.0;
+    for (Index i = 0; i < p.size(); ++i)
+        if (p.position[i].z() < box.hi.z()) solid += sphereVolume(p.diameter[i]);
+    const Vec3 side = box.hi - box.lo;
+    return side.z() > 0.0 ? solid / (side.x() * side.y() * side.z()) : std::numeric_limits<double>::infinity();
+}
+
+// The cause when the liquid surface has come down onto the bed: the liquid
+// drained in a coupling step longer than the time it had left.
+std::string surfaceOnTheBed(const Simulation& sim)
+{
+    if (!sim.settings().walls.liquidSurface) return "";
+    const double fraction = solidFractionBelowSurface(sim);
+    if (!(fraction > randomClosePacking)) return "";
+    std::ostringstream cause;
+    cause << " Cause: the liquid surface (z = " << sim.domain().hi.z() << " m) has come down onto the beads:"
+          << " the column below it holds a solid fraction of " << fraction << ", above random close packing ("
+          << randomClosePacking << "); the liquid drained onto the bed within one coupling step. Remedy:"
+          << " lower the coupling step (controlDict deltaT) so that the flow model ends the run when the"
+          << " surface reaches the bed.";
+    return cause.str();
+}
+
 std::string remedies(const Simulation& sim, const std::string& largestModel)
 {
     // Only remedies the case has not taken (doc/theory/integrators.md).
@@ -124,11 +157,13 @@ void report(const Simulation& sim, Index i, const std::string& what)
         if (norm > largestNorm) { largestNorm = norm; largest = name; }
     }
     const Particles& p = sim.particles();
+    // the surface on the bed is the cause whatever the step and the contacts
+    const std::string surface = surfaceOnTheBed(sim);
     std::ostringstream msg;
     msg << "magDEM: unstable at step " << sim.stepCount() << " (t = " << sim.time() << " s): particle id "
         << p.id[i] << " at (" << p.position[i].transpose() << "): " << what
         << "; largest force model on it: " << largest << " (" << largestNorm << " N)."
-        << remedies(sim, largest);
+        << (surface.empty() ? remedies(sim, largest) : surface);
     throw InstabilityError(msg.str());
 }
 
