@@ -1,0 +1,182 @@
+#!/usr/bin/env python3
+"""The table of a trade study (tradeStudy): one row per value of the knob,
+the cost and the error against the reference value's runs of the same seed.
+
+The runs are WORK/<value>/seed_<k>/ with time.txt (wall, user, system s),
+log.<application>, the last time's uniform/magDEM/particles.dat and, for a
+filtration model, postProcessing/ruth1D/*/filtration.dat and
+postProcessing/cake/*/cake.dat.
+
+Cost: the median over the seeds of the wall and CPU (user + system) time,
+of the CPU time over the reference's of the same seed, and of the
+particle-steps per CPU second (particles x DEM steps / CPU s).
+Error, against the reference's run of the same seed, the mean over the seeds:
+  - positions: the RMS over the particles (by id) of |x - x_ref| at the end;
+  - h_c(t), V(t): the RMS over the reference's times (the range common to
+    both) of the run's curve (interpolated) minus the reference's, in % of
+    the reference's last value;
+  - eps, tau: the difference of the last cake analysis; r_c: relative, in %.
+The row "seed scatter" is the reference's seed-to-seed standard deviation
+(ensembleStats.estimate) of the same quantities: of the final values, and
+for h_c(t) and V(t) the RMS over the common times of the curves' standard
+deviation, in % of the mean last value. A value's error below it is not
+resolved by the seeds.
+
+Usage: tradeStudyTable.py WORK --entry ENTRY --reference VALUE
+"""
+import argparse
+import glob
+import math
+import os
+import re
+import statistics
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from ensembleStats import estimate  # noqa: E402
+
+
+def rows_of(path):
+    with open(path) as f:
+        return [[float(x) for x in line.split()] for line in f
+                if line.strip() and not line.startswith("#")]
+
+
+def one(pattern):
+    found = sorted(glob.glob(pattern))
+    return found[0] if found else None
+
+
+def last_state(run):
+    times = [d for d in os.listdir(run) if re.fullmatch(r"[0-9.eE+-]+", d)
+             and os.path.isfile(os.path.join(run, d, "uniform", "magDEM", "particles.dat"))]
+    latest = max(times, key=float)
+    positions = {}
+    for row in rows_of(os.path.join(run, latest, "uniform", "magDEM", "particles.dat")):
+        positions[int(row[0])] = np.array(row[1:4])
+    return positions
+
+
+def load_run(run):
+    with open(os.path.join(run, "time.txt")) as f:
+        wall, user, system = (float(x) for x in f.read().split()[-3:])
+    log = open(one(os.path.join(run, "log.*Foam")) or one(os.path.join(run, "log.magFiltFoam"))).read()
+    particles = int(re.search(r"^magDEM: (\d+) particles in box", log, re.M).group(1))
+    steps = int(re.findall(r"^magDEM: t = \S+ s, steps (\d+),", log, re.M)[-1])
+    run_data = {"wall": wall, "cpu": user + system, "rate": particles * steps / (user + system),
+                "positions": last_state(run)}
+    filtration = one(os.path.join(run, "postProcessing", "ruth1D", "*", "filtration.dat"))
+    if filtration:
+        table = np.array(rows_of(filtration))
+        run_data["h_c(t)"] = (table[:, 0], table[:, 4])
+        run_data["V(t)"] = (table[:, 0], table[:, 2])
+    cake = one(os.path.join(run, "postProcessing", "cake", "*", "cake.dat"))
+    if cake:
+        last = rows_of(cake)[-1]
+        run_data.update({"ε": last[2], "τ": last[3], "r_c": last[4]})
+    return run_data
+
+
+def curve_error(run, ref):
+    """RMS of run - ref over ref's times in the common range, % of ref's last value."""
+    (t, y), (t_ref, y_ref) = run, ref
+    keep = (t_ref >= max(t[0], t_ref[0])) & (t_ref <= min(t[-1], t_ref[-1]))
+    difference = np.interp(t_ref[keep], t, y) - y_ref[keep]
+    return 100.0 * math.sqrt(np.mean(difference ** 2)) / abs(y_ref[-1])
+
+
+def position_error(run, ref):
+    ids = sorted(set(run) & set(ref))
+    return math.sqrt(sum(float(np.sum((run[i] - ref[i]) ** 2)) for i in ids) / len(ids))
+
+
+ERRORS = [  # (heading, error of a run against the reference run)
+    ("positions RMS [m]", lambda r, f: position_error(r["positions"], f["positions"])),
+    ("h_c(t) RMS [%]", lambda r, f: curve_error(r["h_c(t)"], f["h_c(t)"])),
+    ("V(t) RMS [%]", lambda r, f: curve_error(r["V(t)"], f["V(t)"])),
+    ("Δε", lambda r, f: r["ε"] - f["ε"]),
+    ("Δτ", lambda r, f: r["τ"] - f["τ"]),
+    ("Δr_c [%]", lambda r, f: 100.0 * (r["r_c"] - f["r_c"]) / f["r_c"]),
+]
+
+
+def curve_scatter(curves):
+    """RMS over the first curve's times (common range) of the curves' sd, % of the mean last value."""
+    t0 = curves[0][0]
+    keep = (t0 >= max(t[0] for t, _ in curves)) & (t0 <= min(t[-1] for t, _ in curves))
+    values = np.array([np.interp(t0[keep], t, y) for t, y in curves])
+    sd = values.std(axis=0, ddof=1)
+    return 100.0 * math.sqrt(np.mean(sd ** 2)) / abs(np.mean([y[-1] for _, y in curves]))
+
+
+def scatter(references):
+    """The reference's seed-to-seed standard deviation, per error column ("" if unknown)."""
+    if len(references) < 2:
+        return [""] * len(ERRORS)
+    cells = ["–"]
+    for curve in ("h_c(t)", "V(t)"):
+        cells.append(cell(curve_scatter([r[curve] for r in references]))
+                     if all(curve in r for r in references) else "–")
+    for key, scale in (("ε", 1.0), ("τ", 1.0), ("r_c", None)):
+        if not all(key in r for r in references):
+            cells.append("–")
+            continue
+        values = [r[key] for r in references]
+        sd = estimate(values).sd
+        cells.append(cell(sd if scale else 100.0 * sd / abs(statistics.mean(values))))
+    return cells
+
+
+def cell(x):
+    return "{:.4g}".format(x)
+
+
+def value_key(value):
+    try:
+        return (0, float(value))
+    except ValueError:
+        return (1, value)
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    parser.add_argument("work")
+    parser.add_argument("--entry", required=True)
+    parser.add_argument("--reference", required=True)
+    args = parser.parse_args()
+    runs = {}
+    for value in os.listdir(args.work):
+        seeds = sorted(glob.glob(os.path.join(args.work, value, "seed_*")))
+        if seeds:
+            runs[value] = {int(s.rsplit("_", 1)[1]): load_run(s) for s in seeds}
+    if args.reference not in runs:
+        sys.exit("tradeStudyTable: no runs of the reference value {} in {}".format(
+            args.reference, args.work))
+    reference = runs[args.reference]
+    header = [args.entry, "seeds", "wall s", "CPU s", "CPU / ref", "particle-steps/s"] + \
+             [h for h, _ in ERRORS]
+    print("| " + " | ".join(header) + " |")
+    print("|" + " --- |" * len(header))
+    values = [args.reference] + sorted((v for v in runs if v != args.reference), key=value_key)
+    for value in values:
+        these = runs[value]
+        seeds = sorted(set(these) & set(reference))
+        cells = [value + (" (reference)" if value == args.reference else ""), str(len(seeds)),
+                 cell(statistics.median(these[s]["wall"] for s in seeds)),
+                 cell(statistics.median(these[s]["cpu"] for s in seeds)),
+                 cell(statistics.median(these[s]["cpu"] / reference[s]["cpu"] for s in seeds)),
+                 cell(statistics.median(these[s]["rate"] for s in seeds))]
+        for _, error in ERRORS:
+            try:
+                cells.append(cell(statistics.mean(error(these[s], reference[s]) for s in seeds)))
+            except KeyError:
+                cells.append("–")
+        print("| " + " | ".join(cells) + " |")
+    print("| seed scatter | {} | | | | | {} |".format(
+        len(reference), " | ".join(scatter([reference[s] for s in sorted(reference)]))))
+
+
+if __name__ == "__main__":
+    main()
