@@ -4,6 +4,7 @@
 # the half-step velocity, so after t >> tau_p = rho_s d^2 / (18 eta) the bead
 # lags the exact trajectory by v_t (tau_p - h / (2 sinh(h / (2 tau_p)))):
 # the table's position error of h against the reference step h_ref is
+# ((TS1) of doc/tradeoffs.md)
 #     v_t |h_ref / (2 sinh(h_ref / (2 tau_p))) - h / (2 sinh(h / (2 tau_p)))|
 # (1e-3), and the cost follows the steps: the particle-steps of a run are
 # endTime / h.
