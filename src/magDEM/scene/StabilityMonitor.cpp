@@ -22,10 +22,11 @@ constexpr double unstableOverlapRatio = 20.0;
 constexpr double randomClosePacking = 0.64;
 
 // The solid fraction of the column between the filter medium and the
-// liquid surface (beads with their centre below the surface).
+// liquid surface (beads with their centre below the surface); distributed,
+// of the processor's slab with its ghosts.
 double solidFractionBelowSurface(const Simulation& sim)
 {
-    const Domain& box = sim.domain();
+    const Domain box = sim.pairDomain();
     const Particles& p = sim.particles();
     double solid = 0.0;
     for (Index i = 0; i < p.size(); ++i)
@@ -42,7 +43,7 @@ std::string surfaceOnTheBed(const Simulation& sim)
     const double fraction = solidFractionBelowSurface(sim);
     if (!(fraction > randomClosePacking)) return "";
     std::ostringstream cause;
-    cause << " Cause: the liquid surface (z = " << sim.domain().hi.z() << " m) has come down onto the beads:"
+    cause << " Cause: the liquid surface (z = " << sim.pairDomain().hi.z() << " m) has come down onto the beads:"
           << " the column below it holds a solid fraction of " << fraction << ", above random close packing ("
           << randomClosePacking << "); the liquid drained onto the bed within one coupling step. Remedy:"
           << " lower the coupling step (controlDict deltaT) so that the flow model ends the run when the"
