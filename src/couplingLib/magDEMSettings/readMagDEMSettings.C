@@ -411,20 +411,28 @@ void Foam::magDEMInput::resolveAutomaticForceModels
 )
 {
     if (!settings.models.automatic) return;
-    const auto& d = particles.diameter;
-    if (d.empty())
+    // the whole scene's beads: in a parallel run every processor's, so that
+    // all take the same decision
+    scalar smallest = GREAT, largest = 0, sum = 0;
+    for (const double d : particles.diameter)
+    {
+        smallest = min(smallest, d);
+        largest = max(largest, d);
+        sum += d;
+    }
+    reduce(smallest, minOp<scalar>());
+    reduce(largest, maxOp<scalar>());
+    reduce(sum, sumOp<scalar>());
+    const label count = returnReduce(label(particles.size()), sumOp<label>());
+    if (count == 0)
     {
         FatalErrorInFunction
             << "forceModels auto decides on the beads of the scene, but there are none;"
             << " give forceModels as a list" << exit(FatalError);
     }
-    const auto [smallest, largest] = std::minmax_element(d.begin(), d.end());
     const magDEM::ForceModelChoice choice = magDEMAdapter::guarded("choosing the force models", [&]
     {
-        return magDEM::chooseForceModels
-        (
-            settings, {*smallest, particles.meanDiameter(), *largest}
-        );
+        return magDEM::chooseForceModels(settings, {smallest, sum/count, largest});
     });
     std::ostringstream log;
     choice.print(log);

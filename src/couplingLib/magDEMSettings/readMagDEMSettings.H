@@ -64,7 +64,8 @@ magDEM::InsertionSettings readInsertionSettings
 );
 
 //- forceModels auto: the audit's choice (magDEM::chooseForceModels) for the
-//  smallest, mean and largest bead, printed and applied; nothing without auto.
+//  smallest, mean and largest bead of the scene (of every processor in a
+//  parallel run), printed and applied; nothing without auto.
 //  Needs settings.auditLiquidSpeed (the flow model's characteristic speed).
 void resolveAutomaticForceModels
 (
