@@ -69,3 +69,26 @@ setEntry $props forceModelsAutoThreshold 0.05
 expectFailure log.thresholdWithList magFiltFoam
 check "a threshold beside a list is refused" \
     logHas log.thresholdWithList "Entry 'forceModelsAutoThreshold' of dictionary .* is read only with forceModels auto"
+
+# In parallel (the DEM distributed over slabs along x) every processor takes
+# the serial run's decision, on the diameters of all the beads (a spread, so
+# that each processor's smallest and largest differ from the scene's).
+cd ..
+. "$MAGFILTFOAM_DIR/tests/cases/parallelTestFunctions"
+copyTutorial ruth1D/classicalFiltration wide
+cd wide
+setEntry system/controlDict endTime 1e-4
+setEntry system/controlDict writeInterval 1e-4
+setEntry system/blockMeshDict vertices \
+    "((0 0 0) (160 0 0) (160 40 0) (0 40 0) (0 0 80) (160 0 80) (160 40 80) (0 40 80))"
+setEntry system/blockMeshDict blocks "(hex (0 1 2 3 4 5 6 7) (12 4 8) simpleGrading (1 1 1))"
+setEntry constant/magDEMProperties forceModels auto
+setEntry constant/magDEMProperties particles/diameterSpread 0.1
+blockMesh > log.blockMesh 2>&1
+cd ..
+runSerial wide wideSerial
+runDecomposed wide wideNp2 2
+decision() { sed -n '/^forceModels auto:/,/^forceModels auto resolved:/p' "$1"; }
+check "the serial run prints its decision" test -n "$(decision wideSerial/log.magFiltFoam)"
+check "2 processors take the serial run's decision, row by row" \
+    test "$(decision wideNp2/log.magFiltFoam)" = "$(decision wideSerial/log.magFiltFoam)"
