@@ -265,6 +265,7 @@ Foam::magDEMCloud::magDEMCloud
       ? returnReduce(particles.meanDiameter()*particles.size(), sumOp<scalar>())/max(total, 1)
       : particles.meanDiameter();
     settings.auditCakePressure = flow.cakePressure(total, meanDiameter);
+    magDEMInput::resolveAutomaticForceModels(settings, particles);
     // A decomposed run continued from its processors' own states is built
     // from them (a bead may have left its slab since the last list build)
     const fileName engineState(engineStateFile(mesh.time(), mesh.time().timeName()));

@@ -63,6 +63,16 @@ magDEM::InsertionSettings readInsertionSettings
     const magDEM::SceneSettings& settings
 );
 
+//- forceModels auto: the audit's choice (magDEM::chooseForceModels) for the
+//  smallest, mean and largest bead of the scene (of every processor in a
+//  parallel run), printed and applied; nothing without auto.
+//  Needs settings.auditLiquidSpeed (the flow model's characteristic speed).
+void resolveAutomaticForceModels
+(
+    magDEM::SceneSettings& settings,
+    const magDEM::Particles& particles
+);
+
 //- Initial particles: random insertion or a file (relative to the case)
 magDEM::Particles readInitialParticles
 (
