@@ -17,8 +17,13 @@
 //   - no gravity, no field gradient, no van der Waals or double layer.
 // Start: random sequential insertion (no overlap), so no push-off is needed.
 //
+// --dipoles induced: the moments induced by the local field
+// (doc/models/inducedDipoles.md), solved at the slow cadence or, with
+// --inducedSolve everyStep, at every step; the part column then reads
+// dipole-induced-slowCadence or dipole-induced-everyStep.
+//
 //   magDEMBenchDipole [--n 10000] [--steps 2000] [--equilibrate 1000] [--reps 3] [--seed 1]
-//       [--threads 1]
+//       [--threads 1] [--dipoles fixed|induced] [--inducedSolve slowCadence|everyStep]
 #include "BenchSupport.hpp"
 
 #include "magDEM/scene/Insertion.hpp"
@@ -26,6 +31,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 using namespace magDEM;
 
@@ -38,6 +44,12 @@ int main(int argc, char** argv)
     const int reps = static_cast<int>(opt.integer("reps", 3));
     const std::uint64_t seed = static_cast<std::uint64_t>(opt.integer("seed", 1));
     const int threads = static_cast<int>(opt.integer("threads", 1));
+    const std::string dipoles = opt.get("dipoles", "fixed");
+    const std::string inducedSolve = opt.get("inducedSolve", "slowCadence");
+    if ((dipoles != "fixed" && dipoles != "induced") || (inducedSolve != "slowCadence" && inducedSolve != "everyStep")) {
+        std::cerr << "magDEMBenchDipole: --dipoles fixed|induced, --inducedSolve slowCadence|everyStep expected\n";
+        return 1;
+    }
 
     SceneSettings s; // the reference scene, then:
     const double d = 5e-6, fraction = 0.1;
@@ -53,6 +65,12 @@ int main(int argc, char** argv)
     s.neighbours.cutoffDiameters = 3.0;
     s.neighbours.skinDiameters = 0.3;
     s.threads = threads;
+    const bool induced = dipoles == "induced";
+    if (induced) {
+        s.inducedDipoles.moments = DipoleMoments::induced;
+        s.inducedDipoles.solve = inducedSolve == "everyStep" ? InducedSolve::everyStep : InducedSolve::slowCadence;
+    }
+    const std::string part = induced ? "dipole-induced-" + inducedSolve : "dipole";
 
     InsertionSettings insert;
     insert.diameter = d;
@@ -67,9 +85,12 @@ int main(int argc, char** argv)
         Simulation sim(s, start);
         for (long k = 0; k < equilibrate; ++k) sim.step();
         const long builds = sim.neighbourList().rebuildCount();
-        bench::printResult("dipole", n, threads, steps, rep, bench::timeSteps(sim, steps));
+        bench::printResult(part, n, threads, steps, rep, bench::timeSteps(sim, steps));
+        if (induced)
+            std::cout << "# " << part << ": last solve " << sim.lastInducedSolve().iterations
+                      << " iterations, residual " << sim.lastInducedSolve().residual << "\n";
         if (rep == 1) {
-            bench::printListStatistics("dipole", sim);
+            bench::printListStatistics(part, sim);
             std::cout << "# dipole: " << sim.neighbourList().rebuildCount() - builds
                       << " list builds in the timed steps (slowInterval "
                       << s.integration.slowInterval << ")\n";

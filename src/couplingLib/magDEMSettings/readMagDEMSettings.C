@@ -56,6 +56,19 @@ void readDomain(const fvMesh& mesh, magDEM::Domain& domain)
     domain.periodicY = periodicNormals.y() > 0.99;
 }
 
+// magnetisation/dipoles, inducedSolve, tolerance, maxIterations
+// (doc/models/inducedDipoles.md).
+void readInducedDipoles(const dictionary& mag, magDEM::InducedDipoleSettings& induced)
+{
+    const bool on = checkedWord(mag, "dipoles", {"fixed", "induced"}, "fixed") == "induced";
+    induced.moments = on ? magDEM::DipoleMoments::induced : magDEM::DipoleMoments::fixed;
+    induced.solve =
+        checkedWord(mag, "inducedSolve", {"slowCadence", "everyStep"}, "slowCadence") == "everyStep"
+      ? magDEM::InducedSolve::everyStep : magDEM::InducedSolve::slowCadence;
+    induced.tolerance = checkedScalar(mag, "tolerance", 1e-15, 0.1, induced.tolerance);
+    induced.maxIterations = checkedLabel(mag, "maxIterations", 1, 100000, induced.maxIterations);
+}
+
 // forceModels: the one-body models, contact, and the registry's pair laws.
 void readForceModels(const dictionary& dict, magDEM::SceneSettings& s)
 {
@@ -155,6 +168,7 @@ void readField(const dictionary& parent, magDEM::SceneSettings& s)
     }
     s.dipoleMagnetisationFraction =
         checkedScalar(mag, "dipoleFraction", 0.0, 1.0, s.dipoleMagnetisationFraction);
+    readInducedDipoles(mag, s.inducedDipoles);
 }
 
 void readPairLaws(const dictionary& parent, magDEM::SceneSettings& s)
@@ -282,7 +296,10 @@ void checkEntries(const dictionary& dict)
         {"magneticField", {"B", "gradB", "direction"}},
         {
             "magnetisation",
-            {"law", "saturation", "initialSusceptibility", "table", "extrapolation", "dipoleFraction"}
+            {
+                "law", "saturation", "initialSusceptibility", "table", "extrapolation", "dipoleFraction",
+                "dipoles", "inducedSolve", "tolerance", "maxIterations"
+            }
         },
         {
             "contactProps",

@@ -11,7 +11,8 @@ Usage
     material      { solidDensity 1400; liquidDensity 1000; viscosity 1e-3; }
     magneticField { B 0.05; gradB 1.91; }      // gradB default: 38.2 1/m * B
     magnetisation { law langevin; saturation 22.6; initialSusceptibility 1;
-                    dipoleFraction 0.39; }     // or law tabulated; table ((B M) ...);
+                    dipoleFraction 0.39; dipoles fixed; }  // or law tabulated; table ((B M) ...);
+                                               // dipoles induced: doc/models/inducedDipoles.md
     vanDerWaalsProps { hamaker 1e-20; minimumGap 1e-9; }
     doubleLayerProps { zetaPotential -5e-3; ionConcentration 1e-7; valence 1;
                        relativePermittivity 78.5; temperature 298.15; }

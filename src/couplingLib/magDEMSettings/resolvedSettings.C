@@ -73,6 +73,15 @@ void addField(dictionary& d, const magDEM::SceneSettings& s)
         mag.add("extrapolation", word(t.constantAbove ? "constant" : "none"));
     }
     mag.add("dipoleFraction", s.dipoleMagnetisationFraction);
+    const auto& induced = s.inducedDipoles;
+    const bool on = induced.moments == magDEM::DipoleMoments::induced;
+    mag.add("dipoles", word(on ? "induced" : "fixed"));
+    if (on)
+    {
+        mag.add("inducedSolve", word(induced.solve == magDEM::InducedSolve::everyStep ? "everyStep" : "slowCadence"));
+        mag.add("tolerance", induced.tolerance);
+        mag.add("maxIterations", label(induced.maxIterations));
+    }
     d.add("magnetisation", mag);
 }
 

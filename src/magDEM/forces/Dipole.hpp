@@ -17,6 +17,12 @@
 //     Head to tail (c = 1) the pair attracts with 6 mu_0 m^2/(4 pi r^4), side
 //     by side (c = 0) it repels with half that.
 //
+//     Moments as vectors (induced dipoles, doc/models/inducedDipoles.md):
+//     the general form with m_i, m_j for |m| mhat (forceBetween,
+//     energyBetween), and the field of a moment m at r from it (I1),
+//
+//         B_dip(r, m) = (mu_0/(4 pi r^3)) [ 3 (m.n) n - m ],  n = r/|r|.
+//
 //     The moment of a bead is |m| = V rho_s M_eff, with M_eff = f M and the
 //     scene's dipoleMagnetisationFraction f (0.39 in the source); the
 //     external force (S3) uses M itself. No cut-off here: the pair loop
@@ -58,8 +64,11 @@ struct Dipole {
         bool monodisperse;
         double uniformPrefactor;
 
+        const Vec3* momentVector; // induced dipoles, else nullptr
+
         Vec3 pairForce(const PairGeometry& g) const
         {
+            if (momentVector) return law->forceBetween(g.rij, g.invR, momentVector[g.i], momentVector[g.j]);
             const double prefactor = monodisperse ? uniformPrefactor : pairPrefactor(moment[g.i], moment[g.j]);
             return law->forceAlignedFrom(g.rij, g.invR, prefactor, direction);
         }
@@ -67,7 +76,7 @@ struct Dipole {
     Evaluator evaluator(const PairScene& scene) const
     {
         return {this, scene.moment->data(), scene.momentDirection, scene.monodisperse,
-                scene.uniformDipolePrefactor};
+                scene.uniformDipolePrefactor, scene.momentVector ? scene.momentVector->data() : nullptr};
     }
     static double auditForce(const Params&, const AuditScene& scene, double r)
     {
@@ -104,6 +113,35 @@ struct Dipole {
         const double r = rij.norm();
         const Vec3 n = rij / r;
         return muOver4Pi * mi * mj / (r * r * r) * (mhatI.dot(mhatJ) - 3.0 * mhatI.dot(n) * mhatJ.dot(n));
+    }
+
+    // Force on i, N, of the moment vectors mi, mj [A m^2]; invR = 1/|rij|.
+    Vec3 forceBetween(const Vec3& rij, double invR, const Vec3& mi, const Vec3& mj) const
+    {
+        const Vec3 n = rij * invR;
+        const double ci = mi.dot(n), cj = mj.dot(n);
+        const double invR2 = invR * invR;
+        return (3.0 * muOver4Pi * invR2 * invR2) * (ci * mj + cj * mi + (mi.dot(mj) - 5.0 * ci * cj) * n);
+    }
+
+    // Pair energy, J, of the moment vectors.
+    double energyBetween(const Vec3& rij, const Vec3& mi, const Vec3& mj) const
+    {
+        const double r = rij.norm();
+        const Vec3 n = rij / r;
+        return muOver4Pi / (r * r * r) * (mi.dot(mj) - 3.0 * mi.dot(n) * mj.dot(n));
+    }
+
+    // B_dip [T] at displacement r from a moment m [A m^2] (header, I1).
+    static Vec3 field(const Vec3& r, const Vec3& m)
+    {
+        const double d = r.norm();
+        return fieldAlong(r / d, muOver4Pi / (d * d * d), m);
+    }
+    // The same for the unit vector n = r/|r| and scale = mu_0 / (4 pi |r|^3).
+    static Vec3 fieldAlong(const Vec3& n, double scale, const Vec3& m)
+    {
+        return scale * (3.0 * m.dot(n) * n - m);
     }
 
     // Both moments along the unit vector mhat (the common case: the field).

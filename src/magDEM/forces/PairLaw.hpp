@@ -47,12 +47,14 @@ struct PairGeometry {
 // The per-bead data of the scene a law may read besides its parameters,
 // valid for one force evaluation: the dipole moments (magnitude, A m^2, all
 // along `momentDirection`), and for a monodisperse scene the prefactor
-// Dipole::pairPrefactor of every pair.
+// Dipole::pairPrefactor of every pair; with induced dipoles the moment
+// vectors instead (A m^2, any direction; moment and the rest unused).
 struct PairScene {
     const std::vector<double>* moment = nullptr;
     Vec3 momentDirection = Vec3::UnitZ();
     bool monodisperse = false;
     double uniformDipolePrefactor = 0.0;
+    const std::vector<Vec3>* momentVector = nullptr;
 };
 
 // What the force audit knows of the scene: two beads of `diameter` [m],

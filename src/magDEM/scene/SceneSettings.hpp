@@ -6,6 +6,7 @@
 #include "magDEM/core/Domain.hpp"
 #include "magDEM/forces/Contact.hpp"
 #include "magDEM/forces/PairLawRegistry.hpp"
+#include "magDEM/magnetisation/InducedDipoles.hpp"
 #include "magDEM/magnetisation/MagnetisationFactory.hpp"
 
 #include <string>
@@ -63,6 +64,9 @@ struct SceneSettings {
     std::string magnetisationLaw = "langevin"; // see magnetisationLawNames()
     MagnetisationSettings magnetisation;       // parameters of each law
     double dipoleMagnetisationFraction = 0.39; // M_eff / M for (S6)
+    // The dipole moments: of the applied field (fixed) or induced by the
+    // local field, solved self-consistently (doc/models/inducedDipoles.md).
+    InducedDipoleSettings inducedDipoles;
     // The pair laws acting across a gap, one entry per row of the registry
     // (PairLawRegistry.hpp): on or off, and their parameters. A law that is
     // off runs no stage of the pair loop.

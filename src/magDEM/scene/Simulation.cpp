@@ -73,6 +73,12 @@ SceneSettings resolvedSettings(const SceneSettings& settings, const SceneSizes& 
                                     + " solves the whole contact network at once and runs on one"
                                       " processor; use exponentialVerlet or ABM3 on "
                                     + std::to_string(processors) + " processors");
+    if (settings.inducedDipoles.moments == DipoleMoments::induced) {
+        checkInducedDipoleSettings(settings.inducedDipoles);
+        if (!settings.pairLaw<Dipole>().on)
+            throw std::invalid_argument("magDEM: magnetisation/dipoles induced sets the moments of the dipole"
+                                        " force, but dipole is not in forceModels; add it, or use dipoles fixed");
+    }
     SceneSettings resolved = settings;
     resolved.magnetisation.langevin.solidDensity = settings.solidDensity;
     resolved.contact.forceScale = resolveForceScale(resolved, sizes.meanDiameter, sizes.count);
@@ -190,12 +196,29 @@ void Simulation::updateMagnetisation()
         if (models.magneticGradient) externalForce_[i] += gradient.force(d, magnetisation_);
         moment_[i] = Dipole::moment(d, settings_.solidDensity, dipoleMagnetisation);
     }
+    // Induced: the solve starts from the moments of the applied field.
+    if (inducedDipoles()) {
+        momentVector_.resize(n);
+        for (Index i = 0; i < n; ++i) momentVector_[i] = moment_[i] * settings_.field.direction;
+    }
+}
+
+void Simulation::solveInducedMoments()
+{
+    const InducedDipoleSolver solver(*magnetisationLaw_, settings_.solidDensity,
+                                     settings_.dipoleMagnetisationFraction,
+                                     settings_.field.fluxDensity * settings_.field.direction,
+                                     settings_.inducedDipoles);
+    const Domain box = pairDomain();
+    inducedSolve_ = solver.solve({particles_, box, *neighbours_, owned_, cutoffFactor_}, momentVector_,
+                                 *communicator_, [this](std::vector<Vec3>& m) { copyToGhosts(m); });
 }
 
 void Simulation::setField(const MagneticField& field)
 {
     settings_.field = field;
     updateMagnetisation();
+    if (inducedDipoles()) solveInducedMoments();
 }
 
 void Simulation::setLiquidVelocity(const Vec3& uniform)
@@ -233,6 +256,7 @@ void Simulation::refreshSlowCadence()
     }
     permuteStorage(spatialSortOrder(particles_, pairDomain(), neighbours_->listRadius()));
     buildList();
+    if (inducedDipoles()) solveInducedMoments(); // the slow cadence (physics.md 3)
 }
 
 void Simulation::rebuildList()
@@ -247,6 +271,7 @@ void Simulation::rebuildList()
 void Simulation::buildList()
 {
     if (distributed()) exchangeGhosts();
+    if (distributed() && inducedDipoles()) copyToGhosts(momentVector_); // the new ghosts' moments
     neighbours_->build(particles_, pairDomain(), owned_);
     if (!arrivedSprings_.empty()) {
         neighbours_->setSprings(arrivedSprings_, true);
@@ -280,6 +305,7 @@ void Simulation::permuteStorage(const std::vector<Index>& order)
     if (integrator_) integrator_->permute(order);
     permuteValues(externalForce_, order);
     permuteValues(moment_, order);
+    if (inducedDipoles()) permuteValues(momentVector_, order);
     walls_.permute(order);
     permuteValues(drag_.liquidVelocity, order);
     if (drag_.active()) permuteValues(drag_.coefficient, order);
@@ -308,10 +334,12 @@ void Simulation::step()
 
 void Simulation::keepNeighboursCurrent()
 {
-    if (steps_ % settings_.integration.slowInterval == 0)
+    if (steps_ % settings_.integration.slowInterval == 0) {
         refreshSlowCadence();
-    else if (rebuildNeeded())
-        rebuildList();
+        return;
+    }
+    if (rebuildNeeded()) rebuildList();
+    if (inducedDipoles() && settings_.inducedDipoles.solve == InducedSolve::everyStep) solveInducedMoments();
 }
 
 void Simulation::wrapPositions()
@@ -374,7 +402,8 @@ void Simulation::addPairForces(bool withContact)
     // The evaluators of the laws that are on, bound to this evaluation's moments.
     const PairScene scene{&moment_, settings_.field.direction, uniformPair_ != nullptr,
                           uniformPair_ && !moment_.empty() // (a processor may hold no bead)
-                              ? Dipole::pairPrefactor(moment_.front(), moment_.front()) : 0.0};
+                              ? Dipole::pairPrefactor(moment_.front(), moment_.front()) : 0.0,
+                          inducedDipoles() ? &momentVector_ : nullptr};
     const auto evaluators = std::apply(
         [&](const auto&... law) { return std::make_tuple(law.evaluator(scene)...); }, pairLaws_);
     const auto on = pairLawsOn(settings_.pairLaws);
@@ -411,7 +440,8 @@ Simulation::ForceBreakdown Simulation::forceBreakdown(Index i) const
     b.walls = settings_.models.contact
                   ? walls_.forceOn(p, i, pairDomain(), uniformPair_.get(), timeStep_, spring, wallTorque)
                   : Vec3::Zero();
-    const PairScene scene{&moment_, settings_.field.direction, false, 0.0};
+    const PairScene scene{&moment_, settings_.field.direction, false, 0.0,
+                          inducedDipoles() ? &momentVector_ : nullptr};
     const auto on = pairLawsOn(settings_.pairLaws);
     const double ai = 0.5 * d;
     const Domain box = pairDomain();

@@ -109,6 +109,11 @@ public:
     // medium) over every step so far.
     double largestOverlapRatio() const { return largestOverlapRatio_; }
     double massMagnetisation() const { return magnetisation_; } // M(B) [A m^2/kg]
+    // magnetisation/dipoles induced: whether on, the moment vectors of the
+    // last solve (per particle, A m^2) and its iterations and residual (I3).
+    bool inducedDipoles() const { return settings_.inducedDipoles.moments == DipoleMoments::induced; }
+    const std::vector<Vec3>& momentVectors() const { return momentVector_; }
+    const InducedSolveReport& lastInducedSolve() const { return inducedSolve_; }
     double pairCutoff() const { return cutoffDistance_; }        // [m], largest pair
     const LinearDrag& drag() const { return drag_; }
     // Whether SceneSettings::threads > 1 is possible (magDEM built with OpenMP).
@@ -135,6 +140,7 @@ private:
     void permuteStorage(const std::vector<Index>& order); // every per-particle array
     void checkStateFits(const State& state) const;
     void updateMagnetisation();
+    void solveInducedMoments(); // (I1)-(I3) at the current positions
     void checkStability() const;
     void checkStabilityEverywhere() const; // distributed: every processor stops with the diagnosis
     void useTimeStep(double dt);
@@ -186,6 +192,8 @@ private:
     LinearDrag drag_;
     std::vector<Vec3> externalForce_;   // gravity + magnetic gradient, per particle
     std::vector<double> moment_;        // dipole moment magnitude [A m^2]
+    std::vector<Vec3> momentVector_;    // induced dipoles: the moments [A m^2]
+    InducedSolveReport inducedSolve_;
 
     double magnetisation_ = 0.0;
     double cutoffFactor_ = 0.0;   // pair cut-off / (a_i + a_j)

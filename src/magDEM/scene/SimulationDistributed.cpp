@@ -58,6 +58,7 @@ void Simulation::forEachParticleArray(IntegratorHistory& history, Visit&& visit)
     visit(p.frozen);
     visit(externalForce_);
     visit(moment_);
+    if (inducedDipoles()) visit(momentVector_);
     visit(walls_.springs());
     visit(drag_.liquidVelocity);
     // by the model, not by the arrays: a processor may start without beads
