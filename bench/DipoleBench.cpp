@@ -28,12 +28,42 @@
 
 #include "magDEM/scene/Insertion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <string>
 
 using namespace magDEM;
+
+namespace {
+// The slow cadence's error: the moments held since the last solve against
+// a solve at the positions of the step before the next one, as a fraction
+// of the largest moment, next to the induced part itself (the moments
+// less those of the applied field).
+void printHeldMomentChange(Simulation& sim, const std::string& part)
+{
+    const SceneSettings& s = sim.settings();
+    while ((sim.stepCount() + 1) % s.integration.slowInterval != 0) sim.step();
+    const auto law = makeMagnetisationLaw(s.magnetisationLaw, s.magnetisation);
+    const Vec3 B0 = s.field.fluxDensity * s.field.direction;
+    const InducedDipoleSolver solver(*law, s.solidDensity, s.dipoleMagnetisationFraction, B0, s.inducedDipoles);
+    std::vector<Vec3> fresh = sim.momentVectors();
+    SerialCommunicator serial;
+    const Domain box = sim.pairDomain();
+    solver.solve({sim.particles(), box, sim.neighbourList(), sim.ownedCount(), s.neighbours.cutoffDiameters},
+                 fresh, serial, [](std::vector<Vec3>&) {});
+    double held = 0.0, inducedPart = 0.0, largest = 0.0;
+    for (Index i = 0; i < sim.ownedCount(); ++i) {
+        held = std::max(held, (fresh[i] - sim.momentVectors()[i]).norm());
+        inducedPart = std::max(inducedPart, (fresh[i] - solver.moment(sim.particles().diameter[i], B0)).norm());
+        largest = std::max(largest, fresh[i].norm());
+    }
+    std::cout << "# " << part << ": moments held " << s.integration.slowInterval - 1
+              << " steps differ from a solve at the current positions by " << held / largest
+              << " of the largest moment; the induced part is " << inducedPart / largest << "\n";
+}
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -90,6 +120,7 @@ int main(int argc, char** argv)
             std::cout << "# " << part << ": last solve " << sim.lastInducedSolve().iterations
                       << " iterations, residual " << sim.lastInducedSolve().residual << "\n";
         if (rep == 1) {
+            if (induced && s.inducedDipoles.solve == InducedSolve::slowCadence) printHeldMomentChange(sim, part);
             bench::printListStatistics(part, sim);
             std::cout << "# dipole: " << sim.neighbourList().rebuildCount() - builds
                       << " list builds in the timed steps (slowInterval "

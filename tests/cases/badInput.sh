@@ -112,6 +112,13 @@ expectFailure log.law magFiltFoam
 check "an unknown magnetisation law is named" logHas log.law "Unknown law 'foo' in dictionary .*magnetisation"
 check "the valid laws are listed" logHas log.law "Valid law names: .*langevin.*tabulated"
 cp props.orig $props
+setEntry $props magnetisation/dipoles mutual
+expectFailure log.dipoles magFiltFoam
+check "an unknown dipole model is named" logHas log.dipoles "Unknown dipoles 'mutual' in dictionary .*magnetisation"
+check "the dipole models are listed" logHas log.dipoles "Valid dipoles names: .*fixed.*induced"
+rangeCase magnetisation/maxIterations 0 "1, 100000"
+rangeCase magnetisation/tolerance 1 "1e-15, 0.1"
+cp props.orig $props
 setEntry $props contactProps/forceScale big
 expectFailure log.notANumber magFiltFoam
 check "a word for a number names the entry and the line" logHas log.notANumber \
