@@ -289,8 +289,10 @@ TEST(InducedDipoles, FixedPointConvergesAtTheChainRateAndReportsFailure)
 }
 
 // Distributed over 2 and 3 processors: the owned beads' induced moments
-// and forces equal the serial scene's (ghost moments from their owners).
-// Different summation orders: asserted 1e-12 relative.
+// and forces equal the serial scene's (ghost moments from their owners),
+// at the start and after 45 steps of a drift along x (beads migrate and
+// carry their moments; the slow cadence every 10 steps solves again).
+// Different summation orders: asserted 1e-12 at the start, 1e-9 after the steps.
 TEST(InducedDipoles, DistributedSceneEqualsTheSerialOne)
 {
     SceneSettings s;
@@ -300,6 +302,7 @@ TEST(InducedDipoles, DistributedSceneEqualsTheSerialOne)
     s.pairLaw<VanDerWaals>().on = s.pairLaw<DoubleLayer>().on = false;
     s.field.fluxDensity = 0.05;
     s.contact.forceScale = 1e-8;
+    s.integration.slowInterval = 10;
     s.inducedDipoles.moments = DipoleMoments::induced;
     s.inducedDipoles.tolerance = 1e-12;
     InsertionSettings in;
@@ -308,32 +311,43 @@ TEST(InducedDipoles, DistributedSceneEqualsTheSerialOne)
     in.zMax = 9 * d;
     in.solidDensity = s.solidDensity;
     const Particles all = insertRandom(s.domain, in);
-    const Simulation serial(s, all);
-    std::map<ParticleId, std::pair<Vec3, Vec3>> reference; // moment, force
-    double largestMoment = 0.0, largestForce = 0.0;
-    for (Index i = 0; i < serial.particles().size(); ++i) {
-        reference[serial.particles().id[i]] = {serial.momentVectors()[i], serial.particles().force[i]};
-        largestMoment = std::max(largestMoment, serial.momentVectors()[i].norm());
-        largestForce = std::max(largestForce, serial.particles().force[i].norm());
-    }
-    for (const int processors : {2, 3}) {
-        std::mutex mutex;
-        double worstMoment = 0.0, worstForce = 0.0;
-        int iterations = 0;
-        const DomainDecomposition slabs = DomainDecomposition::equalSlabs(s.domain, processors);
-        InProcessCommunicator::run(processors, [&](std::shared_ptr<Communicator> comm) {
-            const Simulation sim(s, ownedBy(all, slabs, comm->rank()), comm, slabs);
-            const std::lock_guard<std::mutex> lock(mutex);
-            iterations = sim.lastInducedSolve().iterations;
-            const Particles& p = sim.particles();
-            for (Index i = 0; i < p.size(); ++i) { // ghosts too: their owners' moments
-                const auto& [m, force] = reference.at(p.id[i]);
-                worstMoment = std::max(worstMoment, (sim.momentVectors()[i] - m).norm());
-                if (i < sim.ownedCount()) worstForce = std::max(worstForce, (p.force[i] - force).norm());
-            }
-        });
-        EXPECT_EQ(iterations, serial.lastInducedSolve().iterations) << processors;
-        EXPECT_LT(worstMoment, 1e-12 * largestMoment) << processors;
-        EXPECT_LT(worstForce, 1e-12 * largestForce) << processors;
+    const Vec3 drift(0.5, 0.0, 0.0); // m/s: 0.5 um per step of 1e-6 s
+    for (const int steps : {0, 45}) {
+        Simulation serial(s, all);
+        serial.setLiquidVelocity(drift);
+        for (int k = 0; k < steps; ++k) serial.step();
+        std::map<ParticleId, std::pair<Vec3, Vec3>> reference; // moment, force
+        double largestMoment = 0.0, largestForce = 0.0;
+        for (Index i = 0; i < serial.particles().size(); ++i) {
+            reference[serial.particles().id[i]] = {serial.momentVectors()[i], serial.particles().force[i]};
+            largestMoment = std::max(largestMoment, serial.momentVectors()[i].norm());
+            largestForce = std::max(largestForce, serial.particles().force[i].norm());
+        }
+        const double tolerance = steps == 0 ? 1e-12 : 1e-9;
+        for (const int processors : {2, 3}) {
+            std::mutex mutex;
+            double worstMoment = 0.0, worstForce = 0.0;
+            int iterations = 0;
+            long migrations = 0;
+            const DomainDecomposition slabs = DomainDecomposition::equalSlabs(s.domain, processors);
+            InProcessCommunicator::run(processors, [&](std::shared_ptr<Communicator> comm) {
+                Simulation sim(s, ownedBy(all, slabs, comm->rank()), comm, slabs);
+                sim.setLiquidVelocity(drift);
+                for (int k = 0; k < steps; ++k) sim.step();
+                const std::lock_guard<std::mutex> lock(mutex);
+                iterations = sim.lastInducedSolve().iterations;
+                migrations += sim.migrations();
+                const Particles& p = sim.particles();
+                for (Index i = 0; i < p.size(); ++i) { // ghosts too: their owners' moments
+                    const auto& [m, force] = reference.at(p.id[i]);
+                    worstMoment = std::max(worstMoment, (sim.momentVectors()[i] - m).norm());
+                    if (i < sim.ownedCount()) worstForce = std::max(worstForce, (p.force[i] - force).norm());
+                }
+            });
+            EXPECT_EQ(iterations, serial.lastInducedSolve().iterations) << processors;
+            EXPECT_LT(worstMoment, tolerance * largestMoment) << processors << " processors, " << steps << " steps";
+            EXPECT_LT(worstForce, tolerance * largestForce) << processors << " processors, " << steps << " steps";
+            if (steps > 0) EXPECT_GT(migrations, 0) << processors;
+        }
     }
 }
