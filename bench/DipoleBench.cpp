@@ -17,17 +17,53 @@
 //   - no gravity, no field gradient, no van der Waals or double layer.
 // Start: random sequential insertion (no overlap), so no push-off is needed.
 //
+// --dipoles induced: the moments induced by the local field
+// (doc/models/inducedDipoles.md), solved at the slow cadence or, with
+// --inducedSolve everyStep, at every step; the part column then reads
+// dipole-induced-slowCadence or dipole-induced-everyStep.
+//
 //   magDEMBenchDipole [--n 10000] [--steps 2000] [--equilibrate 1000] [--reps 3] [--seed 1]
-//       [--threads 1]
+//       [--threads 1] [--dipoles fixed|induced] [--inducedSolve slowCadence|everyStep]
 #include "BenchSupport.hpp"
 
 #include "magDEM/scene/Insertion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <string>
 
 using namespace magDEM;
+
+namespace {
+// The slow cadence's error: the moments held since the last solve against
+// a solve at the positions of the step before the next one, as a fraction
+// of the largest moment, next to the induced part itself (the moments
+// less those of the applied field).
+void printHeldMomentChange(Simulation& sim, const std::string& part)
+{
+    const SceneSettings& s = sim.settings();
+    while ((sim.stepCount() + 1) % s.integration.slowInterval != 0) sim.step();
+    const auto law = makeMagnetisationLaw(s.magnetisationLaw, s.magnetisation);
+    const Vec3 B0 = s.field.fluxDensity * s.field.direction;
+    const InducedDipoleSolver solver(*law, s.solidDensity, s.dipoleMagnetisationFraction, B0, s.inducedDipoles);
+    std::vector<Vec3> fresh = sim.momentVectors();
+    SerialCommunicator serial;
+    const Domain box = sim.pairDomain();
+    solver.solve({sim.particles(), box, sim.neighbourList(), sim.ownedCount(), s.neighbours.cutoffDiameters},
+                 fresh, serial, [](std::vector<Vec3>&) {});
+    double held = 0.0, inducedPart = 0.0, largest = 0.0;
+    for (Index i = 0; i < sim.ownedCount(); ++i) {
+        held = std::max(held, (fresh[i] - sim.momentVectors()[i]).norm());
+        inducedPart = std::max(inducedPart, (fresh[i] - solver.moment(sim.particles().diameter[i], B0)).norm());
+        largest = std::max(largest, fresh[i].norm());
+    }
+    std::cout << "# " << part << ": moments held " << s.integration.slowInterval - 1
+              << " steps differ from a solve at the current positions by " << held / largest
+              << " of the largest moment; the induced part is " << inducedPart / largest << "\n";
+}
+} // namespace
 
 int main(int argc, char** argv)
 {
@@ -38,6 +74,12 @@ int main(int argc, char** argv)
     const int reps = static_cast<int>(opt.integer("reps", 3));
     const std::uint64_t seed = static_cast<std::uint64_t>(opt.integer("seed", 1));
     const int threads = static_cast<int>(opt.integer("threads", 1));
+    const std::string dipoles = opt.get("dipoles", "fixed");
+    const std::string inducedSolve = opt.get("inducedSolve", "slowCadence");
+    if ((dipoles != "fixed" && dipoles != "induced") || (inducedSolve != "slowCadence" && inducedSolve != "everyStep")) {
+        std::cerr << "magDEMBenchDipole: --dipoles fixed|induced, --inducedSolve slowCadence|everyStep expected\n";
+        return 1;
+    }
 
     SceneSettings s; // the reference scene, then:
     const double d = 5e-6, fraction = 0.1;
@@ -53,6 +95,12 @@ int main(int argc, char** argv)
     s.neighbours.cutoffDiameters = 3.0;
     s.neighbours.skinDiameters = 0.3;
     s.threads = threads;
+    const bool induced = dipoles == "induced";
+    if (induced) {
+        s.inducedDipoles.moments = DipoleMoments::induced;
+        s.inducedDipoles.solve = inducedSolve == "everyStep" ? InducedSolve::everyStep : InducedSolve::slowCadence;
+    }
+    const std::string part = induced ? "dipole-induced-" + inducedSolve : "dipole";
 
     InsertionSettings insert;
     insert.diameter = d;
@@ -67,9 +115,13 @@ int main(int argc, char** argv)
         Simulation sim(s, start);
         for (long k = 0; k < equilibrate; ++k) sim.step();
         const long builds = sim.neighbourList().rebuildCount();
-        bench::printResult("dipole", n, threads, steps, rep, bench::timeSteps(sim, steps));
+        bench::printResult(part, n, threads, steps, rep, bench::timeSteps(sim, steps));
+        if (induced)
+            std::cout << "# " << part << ": last solve " << sim.lastInducedSolve().iterations
+                      << " iterations, residual " << sim.lastInducedSolve().residual << "\n";
         if (rep == 1) {
-            bench::printListStatistics("dipole", sim);
+            if (induced && s.inducedDipoles.solve == InducedSolve::slowCadence) printHeldMomentChange(sim, part);
+            bench::printListStatistics(part, sim);
             std::cout << "# dipole: " << sim.neighbourList().rebuildCount() - builds
                       << " list builds in the timed steps (slowInterval "
                       << s.integration.slowInterval << ")\n";

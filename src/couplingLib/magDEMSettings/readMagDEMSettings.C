@@ -59,6 +59,19 @@ void readDomain(const fvMesh& mesh, magDEM::Domain& domain)
     domain.periodicY = periodicNormals.y() > 0.99;
 }
 
+// magnetisation/dipoles, inducedSolve, tolerance, maxIterations
+// (doc/models/inducedDipoles.md).
+void readInducedDipoles(const dictionary& mag, magDEM::InducedDipoleSettings& induced)
+{
+    const bool on = checkedWord(mag, "dipoles", {"fixed", "induced"}, "fixed") == "induced";
+    induced.moments = on ? magDEM::DipoleMoments::induced : magDEM::DipoleMoments::fixed;
+    induced.solve =
+        checkedWord(mag, "inducedSolve", {"slowCadence", "everyStep"}, "slowCadence") == "everyStep"
+      ? magDEM::InducedSolve::everyStep : magDEM::InducedSolve::slowCadence;
+    induced.tolerance = checkedScalar(mag, "tolerance", 1e-15, 0.1, induced.tolerance);
+    induced.maxIterations = checkedLabel(mag, "maxIterations", 1, 100000, induced.maxIterations);
+}
+
 // forceModels auto: every model is a candidate, and the audit keeps those
 // the scene needs (magDEM::chooseForceModels, doc/theory/forceAudit.md)
 // once the beads and the flow are known; forceModelsAutoThreshold is its
@@ -193,6 +206,7 @@ void readField(const dictionary& parent, magDEM::SceneSettings& s)
     }
     s.dipoleMagnetisationFraction =
         checkedScalar(mag, "dipoleFraction", 0.0, 1.0, s.dipoleMagnetisationFraction);
+    readInducedDipoles(mag, s.inducedDipoles);
 }
 
 void readPairLaws(const dictionary& parent, magDEM::SceneSettings& s)
@@ -351,7 +365,10 @@ void checkEntries(const dictionary& dict)
         {"magneticField", {"B", "gradB", "direction"}},
         {
             "magnetisation",
-            {"law", "saturation", "initialSusceptibility", "table", "extrapolation", "dipoleFraction"}
+            {
+                "law", "saturation", "initialSusceptibility", "table", "extrapolation", "dipoleFraction",
+                "dipoles", "inducedSolve", "tolerance", "maxIterations"
+            }
         },
         {
             "contactProps",
