@@ -160,6 +160,9 @@ private:
     struct Halo;
     void startDistribution(bool continuing); // checks the decomposition and the owned beads
     template <class Visit> void forEachParticleArray(IntegratorHistory& history, Visit&& visit);
+    // Sends toSide[0] to the left neighbour and toSide[1] to the right;
+    // returns what came from each (the same indices).
+    std::array<std::vector<double>, 2> exchangeWithNeighbours(const std::array<std::vector<double>, 2>& toSide) const;
     void dropGhosts();
     void migrate();          // owned beads outside the slab to their new owners
     void exchangeGhosts();   // the ghosts of the owned beads at their positions

@@ -67,6 +67,19 @@ void Simulation::forEachParticleArray(IntegratorHistory& history, Visit&& visit)
     for (auto& array : history.arrays) visit(array);
 }
 
+std::array<std::vector<double>, 2>
+Simulation::exchangeWithNeighbours(const std::array<std::vector<double>, 2>& toSide) const
+{
+    // The first exchange sends left and receives from the right, the second
+    // the other way, so that with two processors (both neighbours the same)
+    // the messages still pair up.
+    const auto& sides = halo_->side;
+    std::array<std::vector<double>, 2> fromSide;
+    fromSide[right] = communicator_->sendReceive(sides[left].rank, toSide[left], sides[right].rank);
+    fromSide[left] = communicator_->sendReceive(sides[right].rank, toSide[right], sides[left].rank);
+    return fromSide;
+}
+
 void Simulation::startDistribution(bool continuing)
 {
     const int rank = communicator_->rank(), processors = communicator_->size();
@@ -146,9 +159,7 @@ void Simulation::migrate()
     }
     forEachParticleArray(history, [&](auto& array) { permuteValues(array, stay); });
 
-    std::array<std::vector<double>, 2> arrived;
-    arrived[right] = communicator_->sendReceive(halo_->side[left].rank, message[left], halo_->side[right].rank);
-    arrived[left] = communicator_->sendReceive(halo_->side[right].rank, message[right], halo_->side[left].rank);
+    const auto arrived = exchangeWithNeighbours(message);
     for (int s : {right, left}) {
         if (arrived[s].empty()) continue;
         const double* b = arrived[s].data();
@@ -201,9 +212,7 @@ void Simulation::exchangeGhosts()
         return b;
     };
     constexpr std::size_t record = 1 + 3 + 3 + 3 + 1 + 1 + 1;
-    std::array<std::vector<double>, 2> arrived;
-    arrived[right] = communicator_->sendReceive(sides[left].rank, ghostMessage(sides[left]), sides[right].rank);
-    arrived[left] = communicator_->sendReceive(sides[right].rank, ghostMessage(sides[right]), sides[left].rank);
+    const auto arrived = exchangeWithNeighbours({ghostMessage(sides[left]), ghostMessage(sides[right])});
 
     IntegratorHistory history = integrator_ ? integrator_->history() : IntegratorHistory{};
     const double dipoleMagnetisation = settings_.dipoleMagnetisationFraction * magnetisation_;
@@ -244,9 +253,7 @@ void Simulation::copyToGhostsOf(std::vector<T>& values) const
         for (Index i : s.sent) put(b, values[i]);
         return b;
     };
-    std::array<std::vector<double>, 2> arrived;
-    arrived[right] = communicator_->sendReceive(sides[left].rank, message(sides[left]), sides[right].rank);
-    arrived[left] = communicator_->sendReceive(sides[right].rank, message(sides[right]), sides[left].rank);
+    const auto arrived = exchangeWithNeighbours({message(sides[left]), message(sides[right])});
     for (int s : {right, left}) {
         const double* b = arrived[s].data();
         for (Index k = 0; k < sides[s].ghosts; ++k) get(b, values[sides[s].firstGhost + k]);
@@ -257,17 +264,16 @@ template <class T>
 void Simulation::addGhostsToOwnersOf(std::vector<T>& values) const
 {
     if (!distributed()) return;
-    // Back the way the ghosts came: a neighbour's ghosts of this slab's
-    // beads are in the order of this slab's sent list.
+    // Back the way the ghosts came (those from the left go left): a
+    // neighbour's ghosts of this slab's beads are in the order of this
+    // slab's sent list to it.
     const auto& sides = halo_->side;
     const auto message = [&](const Halo::Side& s) {
         std::vector<double> b;
         for (Index k = 0; k < s.ghosts; ++k) put(b, values[s.firstGhost + k]);
         return b;
     };
-    std::array<std::vector<double>, 2> returned;
-    returned[left] = communicator_->sendReceive(sides[right].rank, message(sides[right]), sides[left].rank);
-    returned[right] = communicator_->sendReceive(sides[left].rank, message(sides[left]), sides[right].rank);
+    const auto returned = exchangeWithNeighbours({message(sides[left]), message(sides[right])});
     for (int s : {left, right}) {
         const double* b = returned[s].data();
         if (returned[s].empty()) continue;
@@ -300,9 +306,7 @@ void Simulation::updateGhosts()
         }
         return b;
     };
-    std::array<std::vector<double>, 2> arrived;
-    arrived[right] = communicator_->sendReceive(sides[left].rank, message(sides[left]), sides[right].rank);
-    arrived[left] = communicator_->sendReceive(sides[right].rank, message(sides[right]), sides[left].rank);
+    const auto arrived = exchangeWithNeighbours({message(sides[left]), message(sides[right])});
     for (int s : {right, left}) {
         const double* b = arrived[s].data();
         for (Index k = sides[s].firstGhost; k < sides[s].firstGhost + sides[s].ghosts; ++k) {

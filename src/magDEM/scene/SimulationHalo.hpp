@@ -9,10 +9,8 @@
 
 namespace magDEM {
 
-// The two neighbours of a slab (left: lower x) and what goes to each.
-// sendReceive pairs: the first exchange sends left and receives from the
-// right, the second the other way, so that with two processors (both
-// neighbours the same) the messages still pair up.
+// The two neighbours of a slab (left: lower x) and what goes to each
+// (Simulation::exchangeWithNeighbours pairs the messages).
 struct Simulation::Halo {
     struct Side {
         int rank = -1;          // the neighbour, -1: none (x not periodic, end slab)

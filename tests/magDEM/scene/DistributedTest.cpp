@@ -213,6 +213,46 @@ TEST(DistributedMigration, ProcessorsWithoutBeadsTakePartUntilBeadsArrive)
     EXPECT_LT(worstDistance(run.beads, serial.beads, s.domain), 1e-10 * 2e-6);
 }
 
+// The coupling's exchanges: copyToGhosts gives every ghost its owner's
+// value; addGhostsToOwners adds to an owned bead the values of its copies
+// (one per processor that holds it as a ghost).
+TEST(DistributedGhostValues, CopiedFromOwnersAndAddedBackToThem)
+{
+    const SceneSettings s = driftScene("exponentialVerlet", false);
+    const Particles all = driftBeads(s, 300, 0.2);
+    const int processors = 3;
+    const DomainDecomposition slabs = DomainDecomposition::equalSlabs(s.domain, processors);
+    std::mutex mutex;
+    std::int64_t ghosts = 0, copiesCounted = 0;
+    InProcessCommunicator::run(processors, [&](std::shared_ptr<Communicator> comm) {
+        Simulation sim(s, ownedBy(all, slabs, comm->rank()), comm, slabs);
+        const Particles& p = sim.particles();
+        const Index n = p.size(), owned = sim.ownedCount();
+        std::vector<double> id(n, -1.0);
+        std::vector<Vec3> where(n, Vec3::Zero());
+        for (Index i = 0; i < owned; ++i) {
+            id[i] = double(p.id[i]);
+            where[i] = s.domain.wrap(p.position[i]);
+        }
+        sim.copyToGhosts(id);
+        sim.copyToGhosts(where);
+        for (Index i = owned; i < n; ++i) {
+            EXPECT_EQ(id[i], double(p.id[i]));
+            EXPECT_LT((s.domain.wrap(p.position[i]) - where[i]).norm(), 1e-18);
+        }
+        std::vector<double> copies(n, 0.0);
+        std::fill(copies.begin() + owned, copies.end(), 1.0);
+        sim.addGhostsToOwners(copies);
+        double counted = 0.0;
+        for (Index i = 0; i < owned; ++i) counted += copies[i];
+        const std::lock_guard<std::mutex> lock(mutex);
+        ghosts += n - owned;
+        copiesCounted += static_cast<std::int64_t>(counted);
+    });
+    EXPECT_GT(ghosts, 20);
+    EXPECT_EQ(copiesCounted, ghosts);
+}
+
 // No gravity, no drag, no medium: beads thrown at each other in a box
 // periodic in x and y. The pair forces across processor faces are computed
 // on both sides from mirrored inputs, so momentum is conserved to round-off.
