@@ -139,8 +139,11 @@ void Simulation::migrate()
 
     migrations_ += static_cast<long>(leave[left].size() + leave[right].size());
     IntegratorHistory history = integrator_ ? integrator_->history() : IntegratorHistory{};
-    // A message: the bead count, the records, then the leaving beads' springs.
-    const std::vector<PairSpring> springs = neighbours_->springs();
+    // A message: the bead count, the records, then the leaving beads' springs
+    // (the list's springs are collected only when a bead leaves: most builds
+    // move none across a face).
+    const bool leaving = !leave[left].empty() || !leave[right].empty();
+    const std::vector<PairSpring> springs = leaving ? neighbours_->springs() : std::vector<PairSpring>{};
     std::array<std::vector<double>, 2> message;
     for (int s : {left, right}) {
         std::vector<double>& b = message[s];
@@ -157,7 +160,7 @@ void Simulation::migrate()
                 put(b, spring.value);
             }
     }
-    forEachParticleArray(history, [&](auto& array) { permuteValues(array, stay); });
+    if (leaving) forEachParticleArray(history, [&](auto& array) { permuteValues(array, stay); });
 
     const auto arrived = exchangeWithNeighbours(message);
     for (int s : {right, left}) {
