@@ -4,8 +4,8 @@ the cost and the error against the reference value's runs of the same seed.
 
 The runs are WORK/<value>/seed_<k>/ with time.txt (wall, user, system s),
 log.<application>, the last time's uniform/magDEM/particles.dat and, for a
-filtration model, postProcessing/ruth1D/*/filtration.dat and
-postProcessing/cake/*/cake.dat.
+filtration model, its table (FLOW_TABLES) and postProcessing/cake/*/
+cake.dat and agglomerateSizes.dat.
 
 Cost: the median over the seeds of the wall and CPU (user + system) time,
 of the CPU time over the reference's of the same seed, and of the
@@ -15,12 +15,16 @@ Error, against the reference's run of the same seed, the mean over the seeds:
   - h_c(t), V(t): the RMS over the reference's times (the range common to
     both) of the run's curve (interpolated) minus the reference's, in % of
     the reference's last value;
-  - eps, tau: the difference of the last cake analysis; r_c: relative, in %.
+  - eps, tau: the difference of the last cake analysis; r_c and E_S (with a
+    field): relative, in %;
+  - sizes KS: the Kolmogorov-Smirnov distance of the last analysis's
+    particle-weighted agglomerate-size distributions (size_distance).
 The row "seed scatter" is the reference's seed-to-seed standard deviation
 (ensembleStats.estimate) of the same quantities: of the final values, and
 for h_c(t) and V(t) the RMS over the common times of the curves' standard
-deviation, in % of the mean last value. A value's error below it is not
-resolved by the seeds.
+deviation, in % of the mean last value; for the sizes, the mean distance
+between two seeds' distributions. A value's error below it is not resolved
+by the seeds.
 
 Usage: tradeStudyTable.py WORK --entry ENTRY --reference VALUE
 """
@@ -67,16 +71,43 @@ def load_run(run):
     steps = int(re.findall(r"^magDEM: t = \S+ s, steps (\d+),", log, re.M)[-1])
     run_data = {"wall": wall, "cpu": user + system, "rate": particles * steps / (user + system),
                 "positions": last_state(run)}
-    filtration = one(os.path.join(run, "postProcessing", "ruth1D", "*", "filtration.dat"))
-    if filtration:
-        table = np.array(rows_of(filtration))
-        run_data["h_c(t)"] = (table[:, 0], table[:, 4])
-        run_data["V(t)"] = (table[:, 0], table[:, 2])
+    for table_file, height_column in FLOW_TABLES:
+        flow = one(os.path.join(run, "postProcessing", table_file))
+        if flow:
+            table = np.array(rows_of(flow))
+            run_data["h_c(t)"] = (table[:, 0], table[:, height_column])
+            run_data["V(t)"] = (table[:, 0], table[:, 2])
     cake = one(os.path.join(run, "postProcessing", "cake", "*", "cake.dat"))
     if cake:
         last = rows_of(cake)[-1]
         run_data.update({"ε": last[2], "τ": last[3], "r_c": last[4]})
+        if math.isfinite(last[7]):
+            run_data["E_S"] = last[7]
+        run_data["sizes"] = agglomerate_sizes(os.path.join(os.path.dirname(cake), "agglomerateSizes.dat"))
     return run_data
+
+
+# the flow model's table (under postProcessing) and its cake height's column;
+# the filtrate volume is the third column of both
+FLOW_TABLES = [("ruth1D/*/filtration.dat", 4), ("cfd3D/*/flow.dat", 7)]
+
+
+def agglomerate_sizes(path):
+    """{particles per agglomerate: agglomerates} at the table's last time."""
+    rows = rows_of(path)
+    last = rows[-1][0]
+    return {int(size): count for t, size, count in rows if t == last}
+
+
+def size_distance(run, ref):
+    """Kolmogorov-Smirnov distance of the particle-weighted agglomerate-size
+    distributions: max over s of |F(s) - F_ref(s)|, F(s) the fraction of the
+    particles in agglomerates of at most s particles."""
+    def cumulative(sizes):
+        total = float(sum(s * n for s, n in sizes.items()))
+        return lambda limit: sum(s * n for s, n in sizes.items() if s <= limit) / total
+    f, f_ref = cumulative(run), cumulative(ref)
+    return max(abs(f(s) - f_ref(s)) for s in set(run) | set(ref))
 
 
 def curve_error(run, ref):
@@ -99,6 +130,8 @@ ERRORS = [  # (heading, error of a run against the reference run)
     ("Δε", lambda r, f: r["ε"] - f["ε"]),
     ("Δτ", lambda r, f: r["τ"] - f["τ"]),
     ("Δr_c [%]", lambda r, f: 100.0 * (r["r_c"] - f["r_c"]) / f["r_c"]),
+    ("ΔE_S [%]", lambda r, f: 100.0 * (r["E_S"] - f["E_S"]) / f["E_S"]),
+    ("sizes KS", lambda r, f: size_distance(r["sizes"], f["sizes"])),
 ]
 
 
@@ -119,13 +152,15 @@ def scatter(references):
     for curve in ("h_c(t)", "V(t)"):
         cells.append(cell(curve_scatter([r[curve] for r in references]))
                      if all(curve in r for r in references) else "–")
-    for key, scale in (("ε", 1.0), ("τ", 1.0), ("r_c", None)):
+    for key, relative in (("ε", False), ("τ", False), ("r_c", True), ("E_S", True)):
         if not all(key in r for r in references):
             cells.append("–")
             continue
         values = [r[key] for r in references]
         sd = estimate(values).sd
-        cells.append(cell(sd if scale else 100.0 * sd / abs(statistics.mean(values))))
+        cells.append(cell(100.0 * sd / abs(statistics.mean(values)) if relative else sd))
+    pairs = [(a["sizes"], b["sizes"]) for i, a in enumerate(references) for b in references[i + 1:]]
+    cells.append(cell(statistics.mean(size_distance(a, b) for a, b in pairs)))
     return cells
 
 
