@@ -16,7 +16,8 @@ Error, against the reference's run of the same seed, the mean over the seeds:
     both) of the run's curve (interpolated) minus the reference's, in % of
     the reference's last value;
   - eps, tau: the difference of the last cake analysis; r_c and E_S (with a
-    field): relative, in %;
+    field): relative, in %; these signed changes with the 95 % half-width of
+    their mean over the seeds (ensembleStats.estimate), paired by seed;
   - sizes KS: the Kolmogorov-Smirnov distance of the last analysis's
     particle-weighted agglomerate-size distributions (size_distance).
 The row "seed scatter" is the reference's seed-to-seed standard deviation
@@ -123,16 +124,24 @@ def position_error(run, ref):
     return math.sqrt(sum(float(np.sum((run[i] - ref[i]) ** 2)) for i in ids) / len(ids))
 
 
-ERRORS = [  # (heading, error of a run against the reference run)
-    ("positions RMS [m]", lambda r, f: position_error(r["positions"], f["positions"])),
-    ("h_c(t) RMS [%]", lambda r, f: curve_error(r["h_c(t)"], f["h_c(t)"])),
-    ("V(t) RMS [%]", lambda r, f: curve_error(r["V(t)"], f["V(t)"])),
-    ("Δε", lambda r, f: r["ε"] - f["ε"]),
-    ("Δτ", lambda r, f: r["τ"] - f["τ"]),
-    ("Δr_c [%]", lambda r, f: 100.0 * (r["r_c"] - f["r_c"]) / f["r_c"]),
-    ("ΔE_S [%]", lambda r, f: 100.0 * (r["E_S"] - f["E_S"]) / f["E_S"]),
-    ("sizes KS", lambda r, f: size_distance(r["sizes"], f["sizes"])),
+ERRORS = [  # (heading, signed, error of a run against the reference run)
+    ("positions RMS [m]", False, lambda r, f: position_error(r["positions"], f["positions"])),
+    ("h_c(t) RMS [%]", False, lambda r, f: curve_error(r["h_c(t)"], f["h_c(t)"])),
+    ("V(t) RMS [%]", False, lambda r, f: curve_error(r["V(t)"], f["V(t)"])),
+    ("Δε", True, lambda r, f: r["ε"] - f["ε"]),
+    ("Δτ", True, lambda r, f: r["τ"] - f["τ"]),
+    ("Δr_c [%]", True, lambda r, f: 100.0 * (r["r_c"] - f["r_c"]) / f["r_c"]),
+    ("ΔE_S [%]", True, lambda r, f: 100.0 * (r["E_S"] - f["E_S"]) / f["E_S"]),
+    ("sizes KS", False, lambda r, f: size_distance(r["sizes"], f["sizes"])),
 ]
+
+
+def error_cell(errors, signed):
+    """The mean over the seeds; a signed change with its 95 % half-width."""
+    mean = estimate(errors)
+    if signed and math.isfinite(mean.ci95):
+        return "{:+.3g} ± {:.2g}".format(mean.mean, mean.ci95)
+    return cell(mean.mean)
 
 
 def curve_scatter(curves):
@@ -191,7 +200,7 @@ def main():
             args.reference, args.work))
     reference = runs[args.reference]
     header = [args.entry, "seeds", "wall s", "CPU s", "CPU / ref", "particle-steps/s"] + \
-             [h for h, _ in ERRORS]
+             [h for h, _, _ in ERRORS]
     print("| " + " | ".join(header) + " |")
     print("|" + " --- |" * len(header))
     values = [args.reference] + sorted((v for v in runs if v != args.reference), key=value_key)
@@ -203,9 +212,10 @@ def main():
                  cell(statistics.median(these[s]["cpu"] for s in seeds)),
                  cell(statistics.median(these[s]["cpu"] / reference[s]["cpu"] for s in seeds)),
                  cell(statistics.median(these[s]["rate"] for s in seeds))]
-        for _, error in ERRORS:
+        for _, signed, error in ERRORS:
             try:
-                cells.append(cell(statistics.mean(error(these[s], reference[s]) for s in seeds)))
+                errors = [error(these[s], reference[s]) for s in seeds]
+                cells.append(cell(0) if value == args.reference else error_cell(errors, signed))
             except KeyError:
                 cells.append("–")
         print("| " + " | ".join(cells) + " |")
