@@ -7,7 +7,7 @@
 # ((TS1) of doc/tradeoffs.md)
 #     v_t |h_ref / (2 sinh(h_ref / (2 tau_p))) - h / (2 sinh(h / (2 tau_p)))|
 # (1e-3), and the cost follows the steps: the particle-steps of a run are
-# endTime / h.
+# endTime / h. A value the solver refuses is a row naming the diagnosis.
 copyTutorial none/suspensionAgglomeration base
 cd base
 setEntry system/controlDict endTime 1e-4
@@ -25,7 +25,7 @@ echo "2e-5 2e-5 6e-5 5e-6" > bead.dat
 setEntry $props particles "{ insertion file; file bead.dat; }"
 cd ..
 
-STUDY_RUNS=study "$MAGFILTFOAM_DIR/tutorials/tools/tradeStudy" base integration/timeStep 1e-8 1e-6 2.5e-6 5e-6 \
+STUDY_RUNS=study "$MAGFILTFOAM_DIR/tutorials/tools/tradeStudy" base integration/timeStep 1e-8 1e-6 2.5e-6 5e-6 refused=-1 \
     > log.tradeStudy 2>&1 || { tail -n 5 log.tradeStudy >&2; check "tradeStudy runs" false; }
 check "the table is written" test -s study/table.md
 for h in 1e-6 2.5e-6 5e-6; do
@@ -40,4 +40,6 @@ for h in 1e-6 2.5e-6 5e-6; do
     check "h = $h: endTime / h DEM steps" logHas study/$h/seed_1/log.magFiltFoam \
         "^magDEM: t = 0.0001 s, steps $(awk -v h=$h 'BEGIN { printf "%d", 1e-4 / h + 0.5 }'),"
 done
+check "a run that stops is a row with its diagnosis" \
+    grep -qE '^\| refused \| 0 \|.*seeds 1: .*timeStep.*-1' study/table.md
 check "the reference has no error" awk -F '|' '$2 ~ /\(reference\)/ { e = $8 + 0; exit !(e == 0) }' study/table.md

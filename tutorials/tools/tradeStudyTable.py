@@ -20,6 +20,8 @@ Error, against the reference's run of the same seed, the mean over the seeds:
     their mean over the seeds (ensembleStats.estimate), paired by seed;
   - sizes KS: the Kolmogorov-Smirnov distance of the last analysis's
     particle-weighted agglomerate-size distributions (size_distance).
+A run that stopped (its diagnosis in stopped.txt) is left out of its
+value's row, whose last column names its seed and diagnosis.
 The row "seed scatter" is the reference's seed-to-seed standard deviation
 (ensembleStats.estimate) of the same quantities: of the final values, and
 for h_c(t) and V(t) the RMS over the common times of the curves' standard
@@ -173,6 +175,26 @@ def scatter(references):
     return cells
 
 
+def seed_of(run):
+    return int(run.rsplit("_", 1)[1])
+
+
+def stopped_reason(run):
+    """The diagnosis of a run that stopped (tradeStudy's stopped.txt), or ""."""
+    path = os.path.join(run, "stopped.txt")
+    return (open(path).read().strip() or "stopped") if os.path.isfile(path) else ""
+
+
+def stopped_cell(reasons):
+    """The seeds that stopped and the first one's diagnosis (shortened)."""
+    if not reasons:
+        return "–"
+    # the case's files named from the case, the table's separator escaped
+    first = re.sub(r'"?/\S*/seed_\d+/', '"', reasons[min(reasons)]).replace("|", "/")
+    return "seeds {}: {}".format(" ".join(str(s) for s in sorted(reasons)),
+                                 first if len(first) <= 200 else first[:197] + "...")
+
+
 def cell(x):
     return "{:.4g}".format(x)
 
@@ -190,23 +212,28 @@ def main():
     parser.add_argument("--entry", required=True)
     parser.add_argument("--reference", required=True)
     args = parser.parse_args()
-    runs = {}
+    runs, stopped = {}, {}
     for value in os.listdir(args.work):
         seeds = sorted(glob.glob(os.path.join(args.work, value, "seed_*")))
         if seeds:
-            runs[value] = {int(s.rsplit("_", 1)[1]): load_run(s) for s in seeds}
-    if args.reference not in runs:
-        sys.exit("tradeStudyTable: no runs of the reference value {} in {}".format(
+            runs[value] = {seed_of(s): load_run(s) for s in seeds if not stopped_reason(s)}
+            stopped[value] = {seed_of(s): stopped_reason(s) for s in seeds if stopped_reason(s)}
+    if not runs.get(args.reference):
+        sys.exit("tradeStudyTable: no finished runs of the reference value {} in {}".format(
             args.reference, args.work))
     reference = runs[args.reference]
     header = [args.entry, "seeds", "wall s", "CPU s", "CPU / ref", "particle-steps/s"] + \
-             [h for h, _, _ in ERRORS]
+             [h for h, _, _ in ERRORS] + ["stopped"]
     print("| " + " | ".join(header) + " |")
     print("|" + " --- |" * len(header))
     values = [args.reference] + sorted((v for v in runs if v != args.reference), key=value_key)
     for value in values:
         these = runs[value]
         seeds = sorted(set(these) & set(reference))
+        if not seeds:
+            print("| {} | 0 |{} {} |".format(value, " – |" * (len(header) - 3),
+                                             stopped_cell(stopped[value])))
+            continue
         cells = [value + (" (reference)" if value == args.reference else ""), str(len(seeds)),
                  cell(statistics.median(these[s]["wall"] for s in seeds)),
                  cell(statistics.median(these[s]["cpu"] for s in seeds)),
@@ -218,8 +245,9 @@ def main():
                 cells.append(cell(0) if value == args.reference else error_cell(errors, signed))
             except KeyError:
                 cells.append("–")
+        cells.append(stopped_cell(stopped[value]))
         print("| " + " | ".join(cells) + " |")
-    print("| seed scatter | {} | | | | | {} |".format(
+    print("| seed scatter | {} | | | | | {} | |".format(
         len(reference), " | ".join(scatter([reference[s] for s in sorted(reference)]))))
 
 
