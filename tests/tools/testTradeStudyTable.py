@@ -4,8 +4,8 @@ reference of three seeds (ruth1D's table), a value "2" whose runs carry
 cfd3D's table and known changes, a value "3" whose first seed stopped and a
 value "4" whose seeds all stopped. The table must give the hand-computed cost,
 errors (the signed ones with their 95 % half-width, t_{0.975,2} = 4.303),
-the Kolmogorov-Smirnov distance of the agglomerate sizes, the seed scatter
-and the stopped runs' seeds and diagnoses."""
+the Wasserstein distance of the agglomerate sizes, the seed scatter and the
+stopped runs' seeds and diagnoses."""
 import os
 import subprocess
 import sys
@@ -96,12 +96,13 @@ class TradeStudyTable(unittest.TestCase):
         self.assertEqual(self.column("2", "Δε"), "+0.02 ± 0.025")     # 4.303 * 0.01 / sqrt(3)
         self.assertEqual(self.column("2", "Δτ"), "+0 ± 0")
         self.assertEqual(self.column("2", "ΔE_S [%]"), "+0 ± 0")
-        # particle-weighted sizes: F(1) = 0.5 (reference) against 1
-        self.assertEqual(self.column("2", "sizes KS"), "0.5")
+        # particle-weighted sizes: F(1) = 0.5 (reference) against 1, F(2) = 1 both,
+        # over the reference's mean size 1.5
+        self.assertEqual(self.column("2", "sizes W1 [%]"), "33.33")
 
     def test_seed_scatter(self):
         self.assertAlmostEqual(float(self.column("seed scatter", "Δε")), 0.02, delta=1e-12)
-        self.assertEqual(self.column("seed scatter", "sizes KS"), "0")
+        self.assertEqual(self.column("seed scatter", "sizes W1 [%]"), "0")
 
     def test_stopped_runs_are_named_with_their_diagnosis(self):
         self.assertEqual(self.column("1 (reference)", "stopped"), "–")
@@ -109,6 +110,14 @@ class TradeStudyTable(unittest.TestCase):
         self.assertEqual(self.rows["4"][1], "0")
         self.assertEqual(self.rows["4"][-1],
                          'seeds 1 2 3: --> FOAM FATAL ERROR: unstable at step 7 / in "log')
+
+
+class SizeDistance(unittest.TestCase):
+    def test_one_agglomerate_against_a_larger_one(self):
+        sys.path.insert(0, os.path.dirname(TABLE))
+        from tradeStudyTable import size_distance
+        self.assertAlmostEqual(size_distance({650: 1}, {690: 1}), 100.0 * 40 / 690, places=10)
+        self.assertAlmostEqual(size_distance({1: 4, 4: 1}, {1: 4, 4: 1}), 0.0, places=12)
 
 
 if __name__ == "__main__":

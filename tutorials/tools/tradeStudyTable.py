@@ -18,8 +18,9 @@ Error, against the reference's run of the same seed, the mean over the seeds:
   - eps, tau: the difference of the last cake analysis; r_c and E_S (with a
     field): relative, in %; these signed changes with the 95 % half-width of
     their mean over the seeds (ensembleStats.estimate), paired by seed;
-  - sizes KS: the Kolmogorov-Smirnov distance of the last analysis's
-    particle-weighted agglomerate-size distributions (size_distance).
+  - sizes W1: the Wasserstein distance of the last analysis's
+    particle-weighted agglomerate-size distributions, in % of the
+    reference's mean size (size_distance).
 A run that stopped (its diagnosis in stopped.txt) is left out of its
 value's row, whose last column names its seed and diagnosis.
 The row "seed scatter" is the reference's seed-to-seed standard deviation
@@ -103,14 +104,23 @@ def agglomerate_sizes(path):
 
 
 def size_distance(run, ref):
-    """Kolmogorov-Smirnov distance of the particle-weighted agglomerate-size
-    distributions: max over s of |F(s) - F_ref(s)|, F(s) the fraction of the
-    particles in agglomerates of at most s particles."""
-    def cumulative(sizes):
+    """Wasserstein (earth mover's) distance of the particle-weighted
+    agglomerate-size distributions, in % of the reference's particle-weighted
+    mean size: 100 sum over s of |F(s) - F_ref(s)| / sum s p_ref(s), F(s) the
+    fraction of the particles in agglomerates of at most s particles, p(s)
+    the fraction in agglomerates of s. A cake of one agglomerate of 650
+    particles against one of 690 is 6 % apart (a Kolmogorov-Smirnov
+    distance would call them disjoint)."""
+    def weights(sizes):
         total = float(sum(s * n for s, n in sizes.items()))
-        return lambda limit: sum(s * n for s, n in sizes.items() if s <= limit) / total
-    f, f_ref = cumulative(run), cumulative(ref)
-    return max(abs(f(s) - f_ref(s)) for s in set(run) | set(ref))
+        return {s: s * n / total for s, n in sizes.items()}
+    p, p_ref = weights(run), weights(ref)
+    distance, f, f_ref = 0.0, 0.0, 0.0
+    for s in range(1, max(set(p) | set(p_ref)) + 1):
+        f += p.get(s, 0.0)
+        f_ref += p_ref.get(s, 0.0)
+        distance += abs(f - f_ref)
+    return 100.0 * distance / sum(s * w for s, w in p_ref.items())
 
 
 def curve_error(run, ref):
@@ -134,7 +144,7 @@ ERRORS = [  # (heading, signed, error of a run against the reference run)
     ("Δτ", True, lambda r, f: r["τ"] - f["τ"]),
     ("Δr_c [%]", True, lambda r, f: 100.0 * (r["r_c"] - f["r_c"]) / f["r_c"]),
     ("ΔE_S [%]", True, lambda r, f: 100.0 * (r["E_S"] - f["E_S"]) / f["E_S"]),
-    ("sizes KS", False, lambda r, f: size_distance(r["sizes"], f["sizes"])),
+    ("sizes W1 [%]", False, lambda r, f: size_distance(r["sizes"], f["sizes"])),
 ]
 
 
