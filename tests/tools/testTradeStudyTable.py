@@ -2,7 +2,7 @@
 """Unit test of tutorials/tools/tradeStudyTable.py on synthetic runs: a
 reference of three seeds (ruth1D's table), a value "2" whose runs carry
 cfd3D's table and known changes, a value "3" whose first seed stopped and a
-value "4" whose seeds all stopped. The table must give the hand-computed cost,
+value "4" whose seeds all stopped, a value "5" whose runs end earlier. The table must give the hand-computed cost,
 errors (the signed ones with their 95 % half-width, t_{0.975,2} = 4.303),
 the Wasserstein distance of the agglomerate sizes, the seed scatter and the
 stopped runs' seeds and diagnoses."""
@@ -25,10 +25,12 @@ def write(path, text):
 
 
 def write_run(run, porosity, cpu, flow_model="ruth1D", height_offset=0.0, shift=0.0,
-              sizes=((1, 10), (2, 5))):
+              sizes=((1, 10), (2, 5)), end=0.001):
     """10 beads, 100 steps, cpu s of CPU (user cpu - 1, system 1); cake height
-    1e-5 m/ms t + height_offset, filtrate 1e-12 m^3/ms t; final cake ε = porosity,
-    τ 1.5, r_c 1e12, E_S 2; the beads at (i, 0, 0) um + (3, 4, 0) um * shift."""
+    1e-5 m/ms t + height_offset, filtrate 1e-12 m^3/ms t; the cake analysed at
+    0.5 ms (ε = porosity + 0.1) and at the end (ε = porosity, or porosity + 0.5
+    when the run ends before 1 ms), τ 1.5, r_c 1e12, E_S 2; the beads at
+    (i, 0, 0) um + (3, 4, 0) um * shift."""
     write(os.path.join(run, "time.txt"), "{} {} 1\n".format(cpu, cpu - 1))
     write(os.path.join(run, "log.magFiltFoam"),
           "magDEM: 10 particles in box\nmagDEM: t = 0.001 s, steps 100, pairs 3\nEnd\n")
@@ -44,11 +46,13 @@ def write_run(run, porosity, cpu, flow_model="ruth1D", height_offset=0.0, shift=
             flow.append("{!r} 0.1 {!r} 1e-4 6e4 1 1 {!r} 0.5 1.5\n".format(t, volume, height))
     table = "filtration.dat" if flow_model == "ruth1D" else "flow.dat"
     write(os.path.join(run, "postProcessing", flow_model, "0", table), "# time_s\n" + "".join(flow))
+    final = porosity if end == 0.001 else porosity + 0.5
     write(os.path.join(run, "postProcessing", "cake", "0", "cake.dat"),
-          "# time_s ...\n0.001 1e-5 {!r} 1.5 1e12 1e7 0.1 2 3 1 1 2\n".format(porosity))
+          "# time_s ...\n0.0005 1e-5 {!r} 1.5 1e12 1e7 0.1 2 3 1 1 2\n"
+          "{} 1e-5 {!r} 1.5 1e12 1e7 0.1 2 3 1 1 2\n".format(porosity + 0.1, end, final))
     write(os.path.join(run, "postProcessing", "cake", "0", "agglomerateSizes.dat"),
           "# time_s particlesPerAgglomerate agglomerates\n0.0005 1 20\n"
-          + "".join("0.001 {} {}\n".format(s, n) for s, n in sizes))
+          + "".join("{} {} {}\n".format(end, s, n) for s, n in sizes))
 
 
 def rows_of(markdown):
@@ -69,6 +73,8 @@ class TradeStudyTable(unittest.TestCase):
                       porosity + POROSITY_CHANGE[seed], cpu=5, flow_model="cfd3D",
                       height_offset=1e-6, shift=1.0, sizes=((1, 20),))
             write_run(os.path.join(self.work, "3", "seed_{}".format(seed)), porosity, cpu=20)
+            write_run(os.path.join(self.work, "5", "seed_{}".format(seed)), porosity, cpu=10,
+                      end=0.0008)
             write(os.path.join(self.work, "4", "seed_{}".format(seed), "stopped.txt"),
                   "--> FOAM FATAL ERROR: unstable at step 7 | in {}/4/seed_{}/log".format(
                       self.work, seed))
@@ -99,6 +105,10 @@ class TradeStudyTable(unittest.TestCase):
         # particle-weighted sizes: F(1) = 0.5 (reference) against 1, F(2) = 1 both,
         # over the reference's mean size 1.5
         self.assertEqual(self.column("2", "sizes W1 [%]"), "33.33")
+
+    def test_a_run_ending_earlier_is_compared_at_the_common_analysis_time(self):
+        self.assertEqual(self.column("5", "Δε"), "+0 ± 0")          # at 0.5 ms, not its end
+        self.assertEqual(self.column("5", "sizes W1 [%]"), "0")
 
     def test_seed_scatter(self):
         self.assertAlmostEqual(float(self.column("seed scatter", "Δε")), 0.02, delta=1e-12)

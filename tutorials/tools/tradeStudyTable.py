@@ -15,16 +15,19 @@ Error, against the reference's run of the same seed, the mean over the seeds:
   - h_c(t), V(t): the RMS over the reference's times (the range common to
     both) of the run's curve (interpolated) minus the reference's, in % of
     the reference's last value;
-  - eps, tau: the difference of the last cake analysis; r_c and E_S (with a
-    field): relative, in %; these signed changes with the 95 % half-width of
+  - the cake (postProcessing/cake/*/cake.dat and agglomerateSizes.dat) at
+    the latest analysis time common to the run and the reference
+    (common_cakes): eps and tau, their difference; r_c and E_S (with a
+    field) relative, in %; these signed changes with the 95 % half-width of
     their mean over the seeds (ensembleStats.estimate), paired by seed;
-  - sizes W1: the Wasserstein distance of the last analysis's
-    particle-weighted agglomerate-size distributions, in % of the
-    reference's mean size (size_distance).
+  - sizes W1: the Wasserstein distance of the particle-weighted
+    agglomerate-size distributions at that time, in % of the reference's
+    mean size (size_distance).
 A run that stopped (its diagnosis in stopped.txt) is left out of its
 value's row, whose last column names its seed and diagnosis.
 The row "seed scatter" is the reference's seed-to-seed standard deviation
-(ensembleStats.estimate) of the same quantities: of the final values, and
+(ensembleStats.estimate) of the same quantities: of the cake at the latest
+analysis time common to the reference's seeds, and
 for h_c(t) and V(t) the RMS over the common times of the curves' standard
 deviation, in % of the mean last value; for the sizes, the mean distance
 between two seeds' distributions. A value's error below it is not resolved
@@ -83,12 +86,45 @@ def load_run(run):
             run_data["V(t)"] = (table[:, 0], table[:, 2])
     cake = one(os.path.join(run, "postProcessing", "cake", "*", "cake.dat"))
     if cake:
-        last = rows_of(cake)[-1]
-        run_data.update({"ε": last[2], "τ": last[3], "r_c": last[4]})
-        if math.isfinite(last[7]):
-            run_data["E_S"] = last[7]
-        run_data["sizes"] = agglomerate_sizes(os.path.join(os.path.dirname(cake), "agglomerateSizes.dat"))
+        run_data["cake"] = {time_key(row[0]): dict(zip(CAKE_COLUMNS, row)) for row in rows_of(cake)}
+        sizes = agglomerate_sizes(os.path.join(os.path.dirname(cake), "agglomerateSizes.dat"))
+        for t, histogram in sizes.items():
+            if t in run_data["cake"]:
+                run_data["cake"][t]["sizes"] = histogram
     return run_data
+
+
+# cake.dat's columns (doc/userGuide/magDEMProperties.md) that the table compares
+CAKE_COLUMNS = ("time", "h_c", "ε", "τ", "r_c", "R_c", "liquid speed", "E_S")
+
+
+def time_key(t):
+    """An analysis time as a key common to runs of other steps (1e-9 s)."""
+    return round(t, 9)
+
+
+def common_cakes(runs):
+    """The cake analyses of the runs at the latest analysis time they all
+    have. A run ends when its liquid is gone, and at that analysis the last
+    beads may still be settling onto the cake (doc/theory/cakeAnalysis.md,
+    the deposit); the runs compared end at other times, so their cakes are
+    compared at a time common to all (the last analysis before the end of
+    the earliest, or the common end)."""
+    times = set.intersection(*(set(r["cake"]) for r in runs))
+    if not times:
+        raise KeyError("no common analysis time")
+    t = max(times)
+    return [r["cake"][t] for r in runs]
+
+
+def cake_change(key, relative=False):
+    """The change of a cake value against the reference's at their common time."""
+    def change(run, ref):
+        value, reference = (c[key] for c in common_cakes([run, ref]))
+        if not (math.isfinite(value) and math.isfinite(reference)):
+            raise KeyError(key + " is not finite")
+        return 100.0 * (value - reference) / reference if relative else value - reference
+    return change
 
 
 # the flow model's table (under postProcessing) and its cake height's column;
@@ -97,10 +133,11 @@ FLOW_TABLES = [("ruth1D/*/filtration.dat", 4), ("cfd3D/*/flow.dat", 7)]
 
 
 def agglomerate_sizes(path):
-    """{particles per agglomerate: agglomerates} at the table's last time."""
-    rows = rows_of(path)
-    last = rows[-1][0]
-    return {int(size): count for t, size, count in rows if t == last}
+    """{time: {particles per agglomerate: agglomerates}} of the table."""
+    sizes = {}
+    for t, size, count in rows_of(path):
+        sizes.setdefault(time_key(t), {})[int(size)] = count
+    return sizes
 
 
 def size_distance(run, ref):
@@ -140,11 +177,11 @@ ERRORS = [  # (heading, signed, error of a run against the reference run)
     ("positions RMS [m]", False, lambda r, f: position_error(r["positions"], f["positions"])),
     ("h_c(t) RMS [%]", False, lambda r, f: curve_error(r["h_c(t)"], f["h_c(t)"])),
     ("V(t) RMS [%]", False, lambda r, f: curve_error(r["V(t)"], f["V(t)"])),
-    ("Δε", True, lambda r, f: r["ε"] - f["ε"]),
-    ("Δτ", True, lambda r, f: r["τ"] - f["τ"]),
-    ("Δr_c [%]", True, lambda r, f: 100.0 * (r["r_c"] - f["r_c"]) / f["r_c"]),
-    ("ΔE_S [%]", True, lambda r, f: 100.0 * (r["E_S"] - f["E_S"]) / f["E_S"]),
-    ("sizes W1 [%]", False, lambda r, f: size_distance(r["sizes"], f["sizes"])),
+    ("Δε", True, cake_change("ε")),
+    ("Δτ", True, cake_change("τ")),
+    ("Δr_c [%]", True, cake_change("r_c", relative=True)),
+    ("ΔE_S [%]", True, cake_change("E_S", relative=True)),
+    ("sizes W1 [%]", False, lambda r, f: size_distance(*(c["sizes"] for c in common_cakes([r, f])))),
 ]
 
 
@@ -173,14 +210,18 @@ def scatter(references):
     for curve in ("h_c(t)", "V(t)"):
         cells.append(cell(curve_scatter([r[curve] for r in references]))
                      if all(curve in r for r in references) else "–")
+    try:
+        cakes = common_cakes(references)
+    except KeyError:
+        return cells + ["–"] * 5
     for key, relative in (("ε", False), ("τ", False), ("r_c", True), ("E_S", True)):
-        if not all(key in r for r in references):
+        values = [c[key] for c in cakes]
+        if not all(math.isfinite(v) for v in values):
             cells.append("–")
             continue
-        values = [r[key] for r in references]
         sd = estimate(values).sd
         cells.append(cell(100.0 * sd / abs(statistics.mean(values)) if relative else sd))
-    pairs = [(a["sizes"], b["sizes"]) for i, a in enumerate(references) for b in references[i + 1:]]
+    pairs = [(a["sizes"], b["sizes"]) for i, a in enumerate(cakes) for b in cakes[i + 1:]]
     cells.append(cell(statistics.mean(size_distance(a, b) for a, b in pairs)))
     return cells
 
