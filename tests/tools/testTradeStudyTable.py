@@ -28,8 +28,9 @@ def write_run(run, porosity, cpu, flow_model="ruth1D", height_offset=0.0, shift=
               sizes=((1, 10), (2, 5)), end=0.001):
     """10 beads, 100 steps, cpu s of CPU (user cpu - 1, system 1); cake height
     1e-5 m/ms t + height_offset, filtrate 1e-12 m^3/ms t; the cake analysed at
-    0.5 ms (ε = porosity + 0.1) and at the end (ε = porosity, or porosity + 0.5
-    when the run ends before 1 ms), τ 1.5, r_c 1e12, E_S 2; the beads at
+    0.5 ms (ε = ε_bulk = porosity + 0.1) and at the end (porosity, or
+    porosity + 0.5 when the run ends before 1 ms), τ 1.5, τ_geo 1.1, r_c 1e12,
+    E_S 2; the beads at
     (i, 0, 0) um + (3, 4, 0) um * shift."""
     write(os.path.join(run, "time.txt"), "{} {} 1\n".format(cpu, cpu - 1))
     write(os.path.join(run, "log.magFiltFoam"),
@@ -48,8 +49,8 @@ def write_run(run, porosity, cpu, flow_model="ruth1D", height_offset=0.0, shift=
     write(os.path.join(run, "postProcessing", flow_model, "0", table), "# time_s\n" + "".join(flow))
     final = porosity if end == 0.001 else porosity + 0.5
     write(os.path.join(run, "postProcessing", "cake", "0", "cake.dat"),
-          "# time_s ...\n0.0005 1e-5 {!r} 1.5 1e12 1e7 0.1 2 3 1 1 2\n"
-          "{} 1e-5 {!r} 1.5 1e12 1e7 0.1 2 3 1 1 2\n".format(porosity + 0.1, end, final))
+          "# time_s ...\n0.0005 1e-5 {0!r} 1.5 1e12 1e7 0.1 2 3 1 1 2 {0!r} 1e12 1.1\n"
+          "{1} 1e-5 {2!r} 1.5 1e12 1e7 0.1 2 3 1 1 2 {2!r} 1e12 1.1\n".format(porosity + 0.1, end, final))
     write(os.path.join(run, "postProcessing", "cake", "0", "agglomerateSizes.dat"),
           "# time_s particlesPerAgglomerate agglomerates\n0.0005 1 20\n"
           + "".join("{} {} {}\n".format(end, s, n) for s, n in sizes))
@@ -100,7 +101,9 @@ class TradeStudyTable(unittest.TestCase):
         self.assertAlmostEqual(float(self.column("2", "h_c(t) RMS [%]")), 10.0, delta=1e-6)
         self.assertEqual(self.column("2", "V(t) RMS [%]"), "0")
         self.assertEqual(self.column("2", "Δε"), "+0.02 ± 0.025")     # 4.303 * 0.01 / sqrt(3)
+        self.assertEqual(self.column("2", "Δε_bulk"), "+0.02 ± 0.025")
         self.assertEqual(self.column("2", "Δτ"), "+0 ± 0")
+        self.assertEqual(self.column("2", "Δτ_geo"), "+0 ± 0")
         self.assertEqual(self.column("2", "ΔE_S [%]"), "+0 ± 0")
         # particle-weighted sizes: F(1) = 0.5 (reference) against 1, F(2) = 1 both,
         # over the reference's mean size 1.5

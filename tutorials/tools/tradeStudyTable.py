@@ -17,8 +17,9 @@ Error, against the reference's run of the same seed, the mean over the seeds:
     the reference's last value;
   - the cake (postProcessing/cake/*/cake.dat and agglomerateSizes.dat) at
     the latest analysis time common to the run and the reference
-    (common_cakes): eps and tau, their difference; r_c and E_S (with a
-    field) relative, in %; these signed changes with the 95 % half-width of
+    (common_cakes): the porosity eps of the whole deposit and eps_bulk of its
+    bulk, the path tortuosity tau and the geometric tau_geo, their
+    difference; r_c and E_S (with a field) relative, in %; these signed changes with the 95 % half-width of
     their mean over the seeds (ensembleStats.estimate), paired by seed;
   - sizes W1: the Wasserstein distance of the particle-weighted
     agglomerate-size distributions at that time, in % of the reference's
@@ -95,7 +96,9 @@ def load_run(run):
 
 
 # cake.dat's columns (doc/userGuide/magDEMProperties.md) that the table compares
-CAKE_COLUMNS = ("time", "h_c", "ε", "τ", "r_c", "R_c", "liquid speed", "E_S")
+CAKE_COLUMNS = ("time", "h_c", "ε", "τ", "r_c", "R_c", "liquid speed", "E_S", "agglomerates",
+                "mean agglomerate", "particle mean agglomerate", "largest agglomerate",
+                "ε_bulk", "r_c bulk", "τ_geo")
 
 
 def time_key(t):
@@ -178,7 +181,9 @@ ERRORS = [  # (heading, signed, error of a run against the reference run)
     ("h_c(t) RMS [%]", False, lambda r, f: curve_error(r["h_c(t)"], f["h_c(t)"])),
     ("V(t) RMS [%]", False, lambda r, f: curve_error(r["V(t)"], f["V(t)"])),
     ("Δε", True, cake_change("ε")),
+    ("Δε_bulk", True, cake_change("ε_bulk")),
     ("Δτ", True, cake_change("τ")),
+    ("Δτ_geo", True, cake_change("τ_geo")),
     ("Δr_c [%]", True, cake_change("r_c", relative=True)),
     ("ΔE_S [%]", True, cake_change("E_S", relative=True)),
     ("sizes W1 [%]", False, lambda r, f: size_distance(*(c["sizes"] for c in common_cakes([r, f])))),
@@ -213,9 +218,10 @@ def scatter(references):
     try:
         cakes = common_cakes(references)
     except KeyError:
-        return cells + ["–"] * 5
-    for key, relative in (("ε", False), ("τ", False), ("r_c", True), ("E_S", True)):
-        values = [c[key] for c in cakes]
+        return cells + ["–"] * 7
+    for key, relative in (("ε", False), ("ε_bulk", False), ("τ", False), ("τ_geo", False),
+                          ("r_c", True), ("E_S", True)):
+        values = [c.get(key, math.nan) for c in cakes]
         if not all(math.isfinite(v) for v in values):
             cells.append("–")
             continue
