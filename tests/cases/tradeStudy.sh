@@ -43,3 +43,13 @@ done
 check "a run that stops is a row with its diagnosis" \
     grep -qE '^\| refused \| 0 \|.*seeds 1: .*timeStep.*-1' study/table.md
 check "the reference has no error" awk -F '|' '$2 ~ /\(reference\)/ { e = $8 + 0; exit !(e == 0) }' study/table.md
+
+# a reference that stops ends the study with its diagnosis; a value that
+# cannot name its run is refused before any run
+! STUDY_RUNS=refusedReference "$MAGFILTFOAM_DIR/tutorials/tools/tradeStudy" base integration/timeStep -1 1e-6 \
+    > log.refusedReference 2>&1
+check "a reference that stops ends the study" logHas log.refusedReference "the reference integration/timeStep = -1, seed 1 stopped: .*expected a value in"
+check "no other run after it" test ! -e refusedReference/1e-6
+! STUDY_RUNS=unnamed "$MAGFILTFOAM_DIR/tutorials/tools/tradeStudy" base forceModels "(gravity drag)" "(drag)" \
+    > log.unnamed 2>&1
+check "a value with spaces needs a name" logHas log.unnamed "the run of '\(gravity drag\)' needs a name"

@@ -118,11 +118,11 @@ class TradeStudyTable(unittest.TestCase):
         self.assertEqual(self.column("seed scatter", "sizes W1 [%]"), "0")
 
     def test_stopped_runs_are_named_with_their_diagnosis(self):
-        self.assertEqual(self.column("1 (reference)", "stopped"), "–")
-        self.assertEqual(self.column("3", "stopped"), "seeds 1: unstable at step 12")
+        self.assertEqual(self.column("1 (reference)", "left out"), "–")
+        self.assertEqual(self.column("3", "left out"), "seeds 1: unstable at step 12")
         self.assertEqual(self.rows["4"][1], "0")
         self.assertEqual(self.rows["4"][-1],
-                         'seeds 1 2 3: --> FOAM FATAL ERROR: unstable at step 7 / in "log')
+                         "seeds 1 2 3: --> FOAM FATAL ERROR: unstable at step 7 / in log")
 
 
 class SizeDistance(unittest.TestCase):

@@ -11,30 +11,35 @@ Cost: the median over the seeds of the wall and CPU (user + system) time,
 of the CPU time over the reference's of the same seed, and of the
 particle-steps per CPU second (particles x DEM steps / CPU s).
 Error, against the reference's run of the same seed, the mean over the seeds:
-  - positions: the RMS over the particles (by id) of |x - x_ref| at the end;
+  - positions: the RMS over the particles (by id) of |x - x_ref| in the
+    last written state of each (the runs' ends, which may differ);
   - h_c(t), V(t): the RMS over the reference's times (the range common to
     both) of the run's curve (interpolated) minus the reference's, in % of
     the reference's last value;
-  - the cake (postProcessing/cake/*/cake.dat and agglomerateSizes.dat) at
-    the latest analysis time common to the run and the reference
-    (common_cakes): the porosity eps of the whole deposit and eps_bulk of its
-    bulk, the path tortuosity tau and the geometric tau_geo, their
-    difference; r_c and E_S (with a field) relative, in %; these signed changes with the 95 % half-width of
-    their mean over the seeds (ensembleStats.estimate), paired by seed;
+  - the cake (cake.dat, agglomerateSizes.dat) at the latest analysis time
+    common to the run and the reference (common_cakes): the porosity eps of
+    the whole deposit and eps_bulk of its bulk, the tortuosity tau of r_c
+    (the rule of cakeAnalysisProps/resistanceTortuosity) and the geometric
+    tau_geo, their difference; r_c and E_S (with a field) relative, in %;
+    these signed changes with the 95 % half-width of their mean over the
+    seeds (ensembleStats.estimate), paired by seed;
   - sizes W1: the Wasserstein distance of the particle-weighted
     agglomerate-size distributions at that time, in % of the reference's
     mean size (size_distance).
-A run that stopped (its diagnosis in stopped.txt) is left out of its
-value's row, whose last column names its seed and diagnosis.
+A run that stopped (its diagnosis in stopped.txt) or did not finish (no
+time.txt) is left out of its value's row, whose last column names its seed
+and why. A value whose error cannot be formed (no common analysis time, a
+zero r_c, a missing table) has "–" in that column.
 The row "seed scatter" is the reference's seed-to-seed standard deviation
 (ensembleStats.estimate) of the same quantities: of the cake at the latest
-analysis time common to the reference's seeds, and
-for h_c(t) and V(t) the RMS over the common times of the curves' standard
-deviation, in % of the mean last value; for the sizes, the mean distance
-between two seeds' distributions. A value's error below it is not resolved
-by the seeds.
+analysis time common to the reference's seeds, and for h_c(t) and V(t) the
+RMS over the common times of the curves' standard deviation, in % of the
+mean last value; for the sizes, the mean distance between two seeds'
+distributions. A value's error below it is not resolved by the seeds.
 
-Usage: tradeStudyTable.py WORK --entry ENTRY --reference VALUE
+Usage: tradeStudyTable.py WORK --entry ENTRY --reference NAME
+                          [--values NAME ...] [--seeds N]
+(--values and --seeds: only these runs; by default every WORK/*/seed_*)
 """
 import argparse
 import glob
@@ -48,6 +53,9 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from ensembleStats import estimate  # noqa: E402
+
+# an error that cannot be formed for a run: its cell is "–"
+NOT_FORMED = (KeyError, ValueError, ZeroDivisionError, OSError)
 
 
 def rows_of(path):
@@ -71,10 +79,22 @@ def last_state(run):
     return positions
 
 
+# the flow model's table (under postProcessing) and its cake height's column;
+# the filtrate volume is the third column of both
+FLOW_TABLES = [("ruth1D/*/filtration.dat", 4), ("cfd3D/*/flow.dat", 7)]
+
+# cake.dat's columns (their names: the header written by
+# src/couplingLib/functionObjects/cakeAnalysis/cakeAnalysisFunctionObject.C)
+CAKE_COLUMNS = ("time", "h_c", "ε", "τ", "r_c", "R_c", "liquid speed", "E_S", "agglomerates",
+                "mean agglomerate", "particle mean agglomerate", "largest agglomerate",
+                "ε_bulk", "r_c bulk", "τ_geo")
+
+
 def load_run(run):
     with open(os.path.join(run, "time.txt")) as f:
         wall, user, system = (float(x) for x in f.read().split()[-3:])
-    log = open(one(os.path.join(run, "log.*Foam")) or one(os.path.join(run, "log.magFiltFoam"))).read()
+    with open(one(os.path.join(run, "log.*Foam"))) as f:
+        log = f.read()
     particles = int(re.search(r"^magDEM: (\d+) particles in box", log, re.M).group(1))
     steps = int(re.findall(r"^magDEM: t = \S+ s, steps (\d+),", log, re.M)[-1])
     run_data = {"wall": wall, "cpu": user + system, "rate": particles * steps / (user + system),
@@ -88,17 +108,12 @@ def load_run(run):
     cake = one(os.path.join(run, "postProcessing", "cake", "*", "cake.dat"))
     if cake:
         run_data["cake"] = {time_key(row[0]): dict(zip(CAKE_COLUMNS, row)) for row in rows_of(cake)}
-        sizes = agglomerate_sizes(os.path.join(os.path.dirname(cake), "agglomerateSizes.dat"))
-        for t, histogram in sizes.items():
-            if t in run_data["cake"]:
-                run_data["cake"][t]["sizes"] = histogram
+        sizes_table = os.path.join(os.path.dirname(cake), "agglomerateSizes.dat")
+        if os.path.isfile(sizes_table):
+            for t, histogram in agglomerate_sizes(sizes_table).items():
+                if t in run_data["cake"]:
+                    run_data["cake"][t]["sizes"] = histogram
     return run_data
-
-
-# cake.dat's columns (doc/userGuide/magDEMProperties.md) that the table compares
-CAKE_COLUMNS = ("time", "h_c", "ε", "τ", "r_c", "R_c", "liquid speed", "E_S", "agglomerates",
-                "mean agglomerate", "particle mean agglomerate", "largest agglomerate",
-                "ε_bulk", "r_c bulk", "τ_geo")
 
 
 def time_key(t):
@@ -118,21 +133,6 @@ def common_cakes(runs):
         raise KeyError("no common analysis time")
     t = max(times)
     return [r["cake"][t] for r in runs]
-
-
-def cake_change(key, relative=False):
-    """The change of a cake value against the reference's at their common time."""
-    def change(run, ref):
-        value, reference = (c[key] for c in common_cakes([run, ref]))
-        if not (math.isfinite(value) and math.isfinite(reference)):
-            raise KeyError(key + " is not finite")
-        return 100.0 * (value - reference) / reference if relative else value - reference
-    return change
-
-
-# the flow model's table (under postProcessing) and its cake height's column;
-# the filtrate volume is the third column of both
-FLOW_TABLES = [("ruth1D/*/filtration.dat", 4), ("cfd3D/*/flow.dat", 7)]
 
 
 def agglomerate_sizes(path):
@@ -171,33 +171,6 @@ def curve_error(run, ref):
     return 100.0 * math.sqrt(np.mean(difference ** 2)) / abs(y_ref[-1])
 
 
-def position_error(run, ref):
-    ids = sorted(set(run) & set(ref))
-    return math.sqrt(sum(float(np.sum((run[i] - ref[i]) ** 2)) for i in ids) / len(ids))
-
-
-ERRORS = [  # (heading, signed, error of a run against the reference run)
-    ("positions RMS [m]", False, lambda r, f: position_error(r["positions"], f["positions"])),
-    ("h_c(t) RMS [%]", False, lambda r, f: curve_error(r["h_c(t)"], f["h_c(t)"])),
-    ("V(t) RMS [%]", False, lambda r, f: curve_error(r["V(t)"], f["V(t)"])),
-    ("Δε", True, cake_change("ε")),
-    ("Δε_bulk", True, cake_change("ε_bulk")),
-    ("Δτ", True, cake_change("τ")),
-    ("Δτ_geo", True, cake_change("τ_geo")),
-    ("Δr_c [%]", True, cake_change("r_c", relative=True)),
-    ("ΔE_S [%]", True, cake_change("E_S", relative=True)),
-    ("sizes W1 [%]", False, lambda r, f: size_distance(*(c["sizes"] for c in common_cakes([r, f])))),
-]
-
-
-def error_cell(errors, signed):
-    """The mean over the seeds; a signed change with its 95 % half-width."""
-    mean = estimate(errors)
-    if signed and math.isfinite(mean.ci95):
-        return "{:+.3g} ± {:.2g}".format(mean.mean, mean.ci95)
-    return cell(mean.mean)
-
-
 def curve_scatter(curves):
     """RMS over the first curve's times (common range) of the curves' sd, % of the mean last value."""
     t0 = curves[0][0]
@@ -207,47 +180,118 @@ def curve_scatter(curves):
     return 100.0 * math.sqrt(np.mean(sd ** 2)) / abs(np.mean([y[-1] for _, y in curves]))
 
 
-def scatter(references):
-    """The reference's seed-to-seed standard deviation, per error column ("" if unknown)."""
-    if len(references) < 2:
-        return [""] * len(ERRORS)
-    cells = ["–"]
-    for curve in ("h_c(t)", "V(t)"):
-        cells.append(cell(curve_scatter([r[curve] for r in references]))
-                     if all(curve in r for r in references) else "–")
-    try:
-        cakes = common_cakes(references)
-    except KeyError:
-        return cells + ["–"] * 7
-    for key, relative in (("ε", False), ("ε_bulk", False), ("τ", False), ("τ_geo", False),
-                          ("r_c", True), ("E_S", True)):
-        values = [c.get(key, math.nan) for c in cakes]
-        if not all(math.isfinite(v) for v in values):
-            cells.append("–")
-            continue
+def position_error(run, ref):
+    ids = sorted(set(run) & set(ref))
+    return math.sqrt(sum(float(np.sum((run[i] - ref[i]) ** 2)) for i in ids) / len(ids))
+
+
+class Positions:
+    heading, signed = "positions RMS [m]", False
+
+    def error(self, run, ref):
+        return position_error(run["positions"], ref["positions"])
+
+    def scatter(self, references):
+        return "–"
+
+
+class Curve:
+    signed = False
+
+    def __init__(self, name):
+        self.name, self.heading = name, name + " RMS [%]"
+
+    def error(self, run, ref):
+        return curve_error(run[self.name], ref[self.name])
+
+    def scatter(self, references):
+        return cell(curve_scatter([r[self.name] for r in references]))
+
+
+class CakeChange:
+    """The change of a cake value against the reference's at their common time."""
+    signed = True
+
+    def __init__(self, key, relative=False):
+        self.key, self.relative = key, relative
+        self.heading = "Δ{}{}".format(key, " [%]" if relative else "")
+
+    def error(self, run, ref):
+        value, reference = (finite(c[self.key]) for c in common_cakes([run, ref]))
+        return 100.0 * (value - reference) / reference if self.relative else value - reference
+
+    def scatter(self, references):
+        values = [finite(c[self.key]) for c in common_cakes(references)]
         sd = estimate(values).sd
-        cells.append(cell(100.0 * sd / abs(statistics.mean(values)) if relative else sd))
-    pairs = [(a["sizes"], b["sizes"]) for i, a in enumerate(cakes) for b in cakes[i + 1:]]
-    cells.append(cell(statistics.mean(size_distance(a, b) for a, b in pairs)))
-    return cells
+        return cell(100.0 * sd / abs(statistics.mean(values)) if self.relative else sd)
+
+
+class Sizes:
+    heading, signed = "sizes W1 [%]", False
+
+    def error(self, run, ref):
+        return size_distance(*(c["sizes"] for c in common_cakes([run, ref])))
+
+    def scatter(self, references):
+        cakes = common_cakes(references)
+        pairs = [(a["sizes"], b["sizes"]) for i, a in enumerate(cakes) for b in cakes[i + 1:]]
+        return cell(statistics.mean(size_distance(a, b) for a, b in pairs))
+
+
+def finite(x):
+    if not math.isfinite(x):
+        raise ValueError("not finite")
+    return x
+
+
+ERRORS = [Positions(), Curve("h_c(t)"), Curve("V(t)"), CakeChange("ε"), CakeChange("ε_bulk"),
+          CakeChange("τ"), CakeChange("τ_geo"), CakeChange("r_c", relative=True),
+          CakeChange("E_S", relative=True), Sizes()]
+
+
+def error_cell(quantity, runs, references):
+    """The mean over the seeds of a run's error against the reference of its
+    seed; a signed change with its 95 % half-width."""
+    try:
+        mean = estimate([quantity.error(r, f) for r, f in zip(runs, references)])
+    except NOT_FORMED:
+        return "–"
+    if quantity.signed and math.isfinite(mean.ci95):
+        return "{:+.3g} ± {:.2g}".format(mean.mean, mean.ci95)
+    return cell(mean.mean)
+
+
+def scatter_cell(quantity, references):
+    """The reference's seed-to-seed scatter of a quantity."""
+    if len(references) < 2:
+        return ""
+    try:
+        return quantity.scatter(references)
+    except NOT_FORMED:
+        return "–"
 
 
 def seed_of(run):
     return int(run.rsplit("_", 1)[1])
 
 
-def stopped_reason(run):
-    """The diagnosis of a run that stopped (tradeStudy's stopped.txt), or ""."""
-    path = os.path.join(run, "stopped.txt")
-    return (open(path).read().strip() or "stopped") if os.path.isfile(path) else ""
+def left_out_reason(run):
+    """Why a run is not in the table (its stopped.txt, or no time.txt), or ""."""
+    stopped = os.path.join(run, "stopped.txt")
+    if os.path.isfile(stopped):
+        with open(stopped) as f:
+            return f.read().strip() or "stopped"
+    if not os.path.isfile(os.path.join(run, "time.txt")):
+        return "unfinished (no time.txt)"
+    return ""
 
 
-def stopped_cell(reasons):
-    """The seeds that stopped and the first one's diagnosis (shortened)."""
+def left_out_cell(reasons):
+    """The seeds left out and the first one's reason (shortened)."""
     if not reasons:
         return "–"
     # the case's files named from the case, the table's separator escaped
-    first = re.sub(r'"?/\S*/seed_\d+/', '"', reasons[min(reasons)]).replace("|", "/")
+    first = re.sub(r"/\S*/seed_\d+/", "", reasons[min(reasons)]).replace("|", "/")
     return "seeds {}: {}".format(" ".join(str(s) for s in sorted(reasons)),
                                  first if len(first) <= 200 else first[:197] + "...")
 
@@ -263,49 +307,63 @@ def value_key(value):
         return (1, value)
 
 
+def read_study(work, names, seeds):
+    """{name: {seed: run}} of the finished runs and {name: {seed: reason}} of the others."""
+    if names is None:
+        names = [v for v in os.listdir(work) if glob.glob(os.path.join(work, v, "seed_*"))]
+    runs, left_out = {}, {}
+    for name in names:
+        folders = sorted(glob.glob(os.path.join(work, name, "seed_*")))
+        if seeds is not None:
+            folders = [f for f in folders if seed_of(f) <= seeds]
+        reasons = {seed_of(f): left_out_reason(f) for f in folders}
+        runs[name] = {seed_of(f): load_run(f) for f in folders if not reasons[seed_of(f)]}
+        left_out[name] = {s: why for s, why in reasons.items() if why}
+    return runs, left_out
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("work")
     parser.add_argument("--entry", required=True)
     parser.add_argument("--reference", required=True)
+    parser.add_argument("--values", nargs="*")
+    parser.add_argument("--seeds", type=int)
     args = parser.parse_args()
-    runs, stopped = {}, {}
-    for value in os.listdir(args.work):
-        seeds = sorted(glob.glob(os.path.join(args.work, value, "seed_*")))
-        if seeds:
-            runs[value] = {seed_of(s): load_run(s) for s in seeds if not stopped_reason(s)}
-            stopped[value] = {seed_of(s): stopped_reason(s) for s in seeds if stopped_reason(s)}
+    names = None if args.values is None else [args.reference] + args.values
+    runs, left_out = read_study(args.work, names, args.seeds)
     if not runs.get(args.reference):
         sys.exit("tradeStudyTable: no finished runs of the reference value {} in {}".format(
             args.reference, args.work))
     reference = runs[args.reference]
     header = [args.entry, "seeds", "wall s", "CPU s", "CPU / ref", "particle-steps/s"] + \
-             [h for h, _, _ in ERRORS] + ["stopped"]
+             [q.heading for q in ERRORS] + ["left out"]
     print("| " + " | ".join(header) + " |")
     print("|" + " --- |" * len(header))
     values = [args.reference] + sorted((v for v in runs if v != args.reference), key=value_key)
     for value in values:
         these = runs[value]
+        reasons = dict(left_out[value])
+        for s in set(these) - set(reference):
+            reasons[s] = "its reference stopped"
         seeds = sorted(set(these) & set(reference))
         if not seeds:
             print("| {} | 0 |{} {} |".format(value, " – |" * (len(header) - 3),
-                                             stopped_cell(stopped[value])))
+                                             left_out_cell(reasons)))
             continue
         cells = [value + (" (reference)" if value == args.reference else ""), str(len(seeds)),
                  cell(statistics.median(these[s]["wall"] for s in seeds)),
                  cell(statistics.median(these[s]["cpu"] for s in seeds)),
                  cell(statistics.median(these[s]["cpu"] / reference[s]["cpu"] for s in seeds)),
                  cell(statistics.median(these[s]["rate"] for s in seeds))]
-        for _, signed, error in ERRORS:
-            try:
-                errors = [error(these[s], reference[s]) for s in seeds]
-                cells.append(cell(0) if value == args.reference else error_cell(errors, signed))
-            except KeyError:
-                cells.append("–")
-        cells.append(stopped_cell(stopped[value]))
+        for quantity in ERRORS:
+            cells.append(cell(0) if value == args.reference else error_cell(
+                quantity, [these[s] for s in seeds], [reference[s] for s in seeds]))
+        cells.append(left_out_cell(reasons))
         print("| " + " | ".join(cells) + " |")
+    references = [reference[s] for s in sorted(reference)]
     print("| seed scatter | {} | | | | | {} | |".format(
-        len(reference), " | ".join(scatter([reference[s] for s in sorted(reference)]))))
+        len(reference), " | ".join(scatter_cell(q, references) for q in ERRORS)))
 
 
 if __name__ == "__main__":
