@@ -357,8 +357,8 @@ def main():
                  cell(statistics.median(these[s]["cpu"] / reference[s]["cpu"] for s in seeds)),
                  cell(statistics.median(these[s]["rate"] for s in seeds))]
         for quantity in ERRORS:
-            cells.append(cell(0) if value == args.reference else error_cell(
-                quantity, [these[s] for s in seeds], [reference[s] for s in seeds]))
+            cell_ = error_cell(quantity, [these[s] for s in seeds], [reference[s] for s in seeds])
+            cells.append("0" if value == args.reference and cell_ != "–" else cell_)
         cells.append(left_out_cell(reasons))
         print("| " + " | ".join(cells) + " |")
     references = [reference[s] for s in sorted(reference)]
