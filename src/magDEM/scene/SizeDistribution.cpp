@@ -117,9 +117,6 @@ double SizeDistribution::standardQuantile(double u) const
 double SizeDistribution::diameter(double u) const
 {
     using Type = SizeDistributionSettings::Type;
-    const bool truncated = s_.type == Type::lognormal || s_.type == Type::normal;
-    if (truncated && !(s_.truncation >= 0.5 && s_.truncation <= 6.0))
-        refuse("truncation", s_.truncation, "a value in [0.5, 6]");
     switch (s_.type) {
     case Type::uniform:
         return s_.diameter * (1.0 + s_.spread * (2.0 * u - 1.0)); // (P1)
